@@ -1,0 +1,224 @@
+//! `modelDescription.xml`, generated from the variable table.
+//!
+//! fmi-schema 0.8's own writer emits the FMI 2.0 elements in an order the XSD rejects (and
+//! empty `<InitialUnknowns/>`), so the XML is written here with quick-xml, in XSD order:
+//! CoSimulation, UnitDefinitions, TypeDefinitions, LogCategories, DefaultExperiment,
+//! ModelVariables, ModelStructure. A test parses it back with fmi-schema (the typed round trip)
+//! and `fmpy validate` checks it against the standard.
+//!
+//! The GUID is a hash of the description itself (rendered with an empty GUID), so it is the
+//! same for every build of the same model and changes whenever a variable does.
+
+use std::io;
+use std::sync::OnceLock;
+
+use quick_xml::Writer;
+use sha2::{Digest, Sha256};
+
+use crate::MODEL_IDENTIFIER;
+use crate::model::LogCategory;
+use crate::model::variables::{BaseType, Causality, Initial, Unit, VARIABLES, Variability, Variable};
+
+/// The `<CoSimulation>` capability flags. Each one is true only where the behaviour is
+/// implemented and tested.
+pub const CO_SIMULATION_FLAGS: &[(&str, &str)] = &[
+    ("needsExecutionTool", "false"),
+    ("canHandleVariableCommunicationStepSize", "true"),
+    ("canInterpolateInputs", "false"),
+    ("maxOutputDerivativeOrder", "0"),
+    ("canRunAsynchronuously", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canNotUseMemoryManagementFunctions", "true"),
+    ("canGetAndSetFMUstate", "false"),
+    ("canSerializeFMUstate", "false"),
+    ("providesDirectionalDerivative", "false"),
+];
+
+/// The default experiment: 1 s in communication steps of 10 ms.
+pub const DEFAULT_EXPERIMENT: &[(&str, &str)] = &[("startTime", "0.0"), ("stopTime", "1.0"), ("stepSize", "0.01")];
+
+/// Formats a number as an xs:double that reads back to the same `f64`.
+fn number(value: f64) -> String {
+    format!("{value:?}")
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// 1-based indices (as ModelStructure counts) of `deps`, space-separated and ascending.
+fn indices(deps: impl Iterator<Item = usize>) -> String {
+    let mut list: Vec<usize> = deps.map(|i| i + 1).collect();
+    list.sort_unstable();
+    list.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) -> io::Result<()> {
+    let vr = vr.to_string();
+    let mut e = w.create_element("ScalarVariable").with_attributes([
+        ("name", v.name),
+        ("valueReference", vr.as_str()),
+        ("description", v.description),
+        ("causality", causality(v.causality)),
+        ("variability", variability(v.variability)),
+    ]);
+    if let Some(i) = v.initial {
+        e = e.with_attribute(("initial", initial(i)));
+    }
+    e.write_inner_content(|w| {
+        let tag = match v.base {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+        };
+        let mut attrs: Vec<(&str, String)> = Vec::new();
+        if let Some(unit) = v.unit {
+            attrs.push(("unit", unit.symbol().to_string()));
+        }
+        let (min, max) = v.domain.bounds();
+        let as_text = |x: f64| if v.base == BaseType::Integer { format!("{}", x as i64) } else { number(x) };
+        if let Some(min) = min {
+            attrs.push(("min", as_text(min)));
+        }
+        if let Some(max) = max {
+            attrs.push(("max", as_text(max)));
+        }
+        if let Some(start) = v.start {
+            let text = match v.base {
+                BaseType::Boolean => (if start != 0.0 { "true" } else { "false" }).to_string(),
+                _ => as_text(start),
+            };
+            attrs.push(("start", text));
+        }
+        w.create_element(tag).with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str()))).write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_unknowns(w: &mut Writer<Vec<u8>>, tag: &str, inputs_only: bool) -> io::Result<()> {
+    w.create_element(tag).write_inner_content(|w| {
+        for (i, v) in VARIABLES.iter().enumerate() {
+            if v.causality != Causality::Output {
+                continue;
+            }
+            let deps = v
+                .depends_on
+                .iter()
+                .filter(|d| !inputs_only || d.def().causality == Causality::Input)
+                .map(|d| *d as usize);
+            let index = (i + 1).to_string();
+            w.create_element("Unknown")
+                .with_attributes([("index", index.as_str()), ("dependencies", indices(deps).as_str())])
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// Renders the description with `guid`.
+fn render(guid: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.get_mut().extend_from_slice(b"<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let generation_tool = format!("particle-drag-fmu {}", env!("CARGO_PKG_VERSION"));
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", MODEL_IDENTIFIER),
+            ("guid", guid),
+            ("description", "A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy"),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationTool", generation_tool.as_str()),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+                .with_attributes(CO_SIMULATION_FLAGS.iter().copied())
+                .write_empty()?;
+            w.create_element("UnitDefinitions").write_inner_content(|w| {
+                for unit in Unit::ALL {
+                    w.create_element("Unit").with_attribute(("name", unit.symbol())).write_inner_content(|w| {
+                        let exps: Vec<(&str, String)> =
+                            unit.base_exponents().iter().map(|(b, e)| (*b, e.to_string())).collect();
+                        w.create_element("BaseUnit")
+                            .with_attributes(exps.iter().map(|(k, v)| (*k, v.as_str())))
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+                }
+                Ok(())
+            })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for c in LogCategory::ALL {
+                    w.create_element("Category")
+                        .with_attributes([("name", c.name()), ("description", c.description())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment").with_attributes(DEFAULT_EXPERIMENT.iter().copied()).write_empty()?;
+            w.create_element("ModelVariables").write_inner_content(|w| {
+                for (vr, v) in VARIABLES.iter().enumerate() {
+                    write_variable(w, vr, v)?;
+                }
+                Ok(())
+            })?;
+            w.create_element("ModelStructure").write_inner_content(|w| {
+                write_unknowns(w, "Outputs", true)?;
+                write_unknowns(w, "InitialUnknowns", false)
+            })?;
+            Ok(())
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).expect("the writer writes UTF-8");
+    text.push('\n');
+    Ok(text)
+}
+
+struct Generated {
+    guid: String,
+    xml: String,
+}
+
+fn generated() -> &'static Generated {
+    static CELL: OnceLock<Generated> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let unsigned = render("").expect("writing to memory cannot fail");
+        let digest = Sha256::digest(unsigned.as_bytes());
+        let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+        let guid = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
+        let xml = render(&guid).expect("writing to memory cannot fail");
+        Generated { guid, xml }
+    })
+}
+
+/// The GUID: a content hash of the model description, checked by fmi2Instantiate.
+pub fn guid() -> &'static str {
+    &generated().guid
+}
+
+/// The complete `modelDescription.xml`.
+pub fn model_description() -> &'static str {
+    &generated().xml
+}

@@ -1,0 +1,97 @@
+//! Human-readable documentation generated from the variable table: the README's variable
+//! table and the FMU's `documentation/index.html`.
+
+use crate::description::guid;
+use crate::model::variables::{BaseType, Causality, VARIABLES, Variable};
+
+fn kind(v: &Variable) -> String {
+    let causality = match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    };
+    let base = match v.base {
+        BaseType::Real => "Real",
+        BaseType::Integer => "Integer",
+        BaseType::Boolean => "Boolean",
+    };
+    format!("{causality} ({base})")
+}
+
+fn start(v: &Variable) -> String {
+    match (v.base, v.start) {
+        (_, None) => "calculated".to_string(),
+        (BaseType::Boolean, Some(s)) => (if s != 0.0 { "true" } else { "false" }).to_string(),
+        (_, Some(s)) => format!("{s}"),
+    }
+}
+
+fn unit(v: &Variable) -> &'static str {
+    v.unit.map_or("", |u| u.symbol())
+}
+
+/// The variable table as Markdown, for the README (a test keeps the README's copy equal).
+pub fn variable_table_markdown() -> String {
+    let mut out = String::from("| name | value reference | kind | unit | start | description |\n|---|---|---|---|---|---|\n");
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        out += &format!("| `{}` | {vr} | {} | {} | {} | {} |\n", v.name, kind(v), unit(v), start(v), v.description);
+    }
+    out
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// `documentation/index.html` of the FMU: what it computes, its variables and its solver.
+pub fn index_html() -> String {
+    let mut rows = String::new();
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        rows += &format!(
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            kind(v),
+            escape(unit(v)),
+            start(v),
+            escape(v.description)
+        );
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head><meta charset="utf-8"><title>ParticleDrag FMU</title>
+<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px}}</style>
+</head>
+<body>
+<h1>ParticleDrag</h1>
+<p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), version {version}: one rigid sphere moving
+through a uniform fluid under nonlinear Schiller&ndash;Naumann drag, as in the LAMMPS GRANULAR
+<code>fix viscous/nonlinear</code>.</p>
+<h2>Physics</h2>
+<p>With the slip velocity w = v &minus; u<sub>f</sub> and Re = &rho;<sub>f</sub>&middot;|w|&middot;2r/&mu;<sub>f</sub>,
+the drag force is F = &minus;6&pi;&middot;&mu;<sub>f</sub>&middot;r&middot;(1 + 0.15&middot;Re<sup>0.687</sup>)&middot;w,
+which equals &minus;&frac12;&middot;C<sub>d</sub>&middot;&rho;<sub>f</sub>&middot;&pi;r&sup2;&middot;|w|&middot;w with
+C<sub>d</sub> = 24/Re&middot;(1 + 0.15&middot;Re<sup>0.687</sup>). The particle obeys dx/dt = v, m&middot;dv/dt = F + body forces.</p>
+<p>Defaults follow LAMMPS: the fluid is at rest and only drag acts. Gravity (m&middot;g) acts when
+<code>gravity.enabled</code> is true; buoyancy (&minus;&rho;<sub>f</sub>&middot;V&middot;g) when <code>buoyancy.enabled</code>
+is true as well. The fluid inputs are held constant over each communication step.</p>
+<p>Invalid values (r, &rho;<sub>p</sub>, &rho;<sub>f</sub> or &mu;<sub>f</sub> &le; 0, any NaN or infinity) are refused with
+fmi2Error and a log message naming the variable and the value.</p>
+<h2>Solver</h2>
+<p>The exponential Rosenbrock method exprb43 (Hochbruck, Ostermann &amp; Schweitzer 2009): fourth order, with a
+third-order embedded error estimate and step-size control to the relative tolerance <code>solver.tolerance</code>
+(default 1e-9; a tighter tolerance from fmi2SetupExperiment wins). It uses the exact drag Jacobian, solves the
+linear part exactly and is therefore stable for any communication step, including steps of 10<sup>9</sup>
+particle relaxation times. Each communication step ends exactly on the communication point;
+<code>solver.steps</code> reports the internal steps it took.</p>
+<h2>Variables</h2>
+<table>
+<tr><th>name</th><th>value reference</th><th>kind</th><th>unit</th><th>start</th><th>description</th></tr>
+{rows}</table>
+</body>
+</html>
+"#,
+        guid = guid(),
+        version = env!("CARGO_PKG_VERSION"),
+    )
+}

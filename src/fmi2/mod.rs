@@ -1,0 +1,652 @@
+//! The 34 exported functions of the FMI 2.0 Co-Simulation API.
+//!
+//! Each is a thin shim: it turns pointers into slices and strings, catches any panic (which
+//! becomes fmi2Fatal with a log line, never an unwind into the master), checks the call against
+//! the life cycle through [`Instance::run`] and delegates to the safe [`Instance`] API.
+//! The signatures are checked at compile time against the `fmi2…TYPE` typedefs of the standard
+//! headers, as bound by `fmi-sys`.
+
+#![allow(non_snake_case, non_upper_case_globals)]
+
+mod logger;
+
+use std::ffi::{CStr, CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use fmi_sys::fmi2::*;
+
+use crate::description;
+use crate::model::{Call, CallResult, Failure, Instance, LogCategory, LogSink, Status};
+
+use logger::CallbackLogger;
+
+pub(crate) fn to_c_status(status: Status) -> fmi2Status {
+    match status {
+        Status::Ok => fmi2Status_fmi2OK,
+        Status::Warning => fmi2Status_fmi2Warning,
+        Status::Discard => fmi2Status_fmi2Discard,
+        Status::Error => fmi2Status_fmi2Error,
+        Status::Fatal => fmi2Status_fmi2Fatal,
+    }
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+/// Runs `body` on the instance behind `c` as FMI function `call`, and returns its status.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
+unsafe fn guard(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -> CallResult) -> fmi2Status {
+    let Some(ptr) = std::ptr::NonNull::new(c as *mut Instance) else {
+        return fmi2Status_fmi2Error;
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the caller guarantees `c` is a live instance; the master calls one instance
+        // from one thread at a time (FMI 2.0, section 2.1.6).
+        let instance = unsafe { &mut *ptr.as_ptr() };
+        instance.run(call, body)
+    }));
+    match result {
+        Ok(Ok(status)) => to_c_status(status),
+        Ok(Err(failure)) => to_c_status(failure.status),
+        Err(payload) => {
+            let message = format!("{}: internal error (panic: {}); the instance is unusable", call.name(), panic_text(&*payload));
+            // The body unwound, so nothing borrows the instance any more.
+            let _ = catch_unwind(AssertUnwindSafe(|| unsafe { &mut *ptr.as_ptr() }.fail(Status::Fatal, &message)));
+            fmi2Status_fmi2Fatal
+        }
+    }
+}
+
+/// A slice from a C array, or a Failure naming the NULL argument.
+///
+/// # Safety
+/// When not NULL, `ptr` must point to `n` valid elements.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(Failure::error(format!("{what} is NULL but {n} values were requested")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+/// A mutable slice from a C array, or a Failure naming the NULL argument.
+///
+/// # Safety
+/// When not NULL, `ptr` must point to `n` valid, writable elements.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(Failure::error(format!("{what} is NULL but {n} values were requested")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+/// A required output pointer, or a Failure naming it.
+fn out<'a, T>(ptr: *mut T, what: &str) -> CallResult<&'a mut T> {
+    // SAFETY: a non-NULL output pointer from the master points to a writable value.
+    unsafe { ptr.as_mut() }.ok_or_else(|| Failure::error(format!("{what} is NULL")))
+}
+
+fn unsupported(what: &str) -> CallResult {
+    Err(Failure::error(format!("not supported by this FMU ({what} in modelDescription.xml)")))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inquire platform and version; creation and destruction.
+
+/// fmi2GetTypesPlatform: "default".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// fmi2GetVersion: "2.0".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Checks `fmuResourceLocation`: NULL (no resources needed) or a `file:` URI.
+fn check_resource_location(location: Option<&str>) -> Result<(), String> {
+    match location {
+        None => Ok(()),
+        Some(uri) if uri.len() >= 5 && uri[..5].eq_ignore_ascii_case("file:") => Ok(()),
+        Some(uri) => Err(format!("fmuResourceLocation \"{uri}\" is not a file: URI")),
+    }
+}
+
+/// fmi2Instantiate: a Co-Simulation instance, or NULL (after logging why).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid C strings / a valid callback struct.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        // Without callbacks and a logger there is no way to say what went wrong.
+        let functions = unsafe { functions.as_ref() }?;
+        functions.logger?;
+        let text = |p: fmi2String| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+        let name = text(instanceName).unwrap_or_default();
+        let sink = CallbackLogger {
+            logger: functions.logger,
+            environment: functions.componentEnvironment,
+            instance_name: CString::new(if name.is_empty() { "(unnamed)" } else { name.as_str() }).ok()?,
+        };
+        let refuse = |message: String| {
+            sink.log(Status::Error, LogCategory::StatusError, &format!("fmi2Instantiate: {message}"));
+            None
+        };
+        if name.is_empty() {
+            return refuse("instanceName must be a non-empty string".into());
+        }
+        if fmuType != fmi2Type_fmi2CoSimulation {
+            return refuse(format!("fmuType = {fmuType}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"));
+        }
+        let guid = text(fmuGUID);
+        if guid.as_deref() != Some(description::guid()) {
+            return refuse(format!(
+                "fmuGUID {:?} does not match this binary's {}",
+                guid.unwrap_or_else(|| "NULL".into()),
+                description::guid()
+            ));
+        }
+        if let Err(message) = check_resource_location(text(fmuResourceLocation).as_deref()) {
+            return refuse(message);
+        }
+        let instance = Instance::new(loggingOn != 0, Box::new(sink));
+        instance.log(Status::Ok, LogCategory::Calls, || format!("fmi2Instantiate(\"{name}\")"));
+        Some(Box::into_raw(Box::new(instance)) as fmi2Component)
+    }));
+    made.ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi2FreeInstance.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; it is invalid afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    unsafe { guard(c, Call::FreeInstance, |_| Ok(Status::Ok)) };
+    // SAFETY: `c` came from Box::into_raw in fmi2Instantiate.
+    let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
+}
+
+/// fmi2SetDebugLogging.
+///
+/// # Safety
+/// `categories` must be NULL or point to `nCategories` C strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SetDebugLogging, |m| {
+            let names = slice(categories, nCategories, "categories[]")?;
+            let mut owned = Vec::with_capacity(names.len());
+            for &p in names {
+                if p.is_null() {
+                    return Err(Failure::error("a category name is NULL"));
+                }
+                owned.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+            }
+            let refs: Vec<&str> = owned.iter().map(String::as_str).collect();
+            m.set_debug_logging(loggingOn != 0, &refs)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Initialization, termination, reset.
+
+/// fmi2SetupExperiment.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SetupExperiment, |m| {
+            m.setup_experiment(
+                (toleranceDefined != 0).then_some(tolerance),
+                startTime,
+                (stopTimeDefined != 0).then_some(stopTime),
+            )
+        })
+    }
+}
+
+/// fmi2EnterInitializationMode.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    unsafe { guard(c, Call::EnterInitializationMode, Instance::enter_initialization_mode) }
+}
+
+/// fmi2ExitInitializationMode.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    unsafe { guard(c, Call::ExitInitializationMode, Instance::exit_initialization_mode) }
+}
+
+/// fmi2Terminate.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    unsafe { guard(c, Call::Terminate, Instance::terminate) }
+}
+
+/// fmi2Reset.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    unsafe { guard(c, Call::Reset, Instance::reset) }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getters and setters.
+
+/// fmi2GetReal.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    unsafe { guard(c, Call::GetReal, |m| m.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
+}
+
+/// fmi2GetInteger.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe { guard(c, Call::GetInteger, |m| m.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
+}
+
+/// fmi2GetBoolean.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetBoolean, |m| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            let out = slice_mut(value, nvr, "value[]")?;
+            let mut flags = vec![false; nvr];
+            let status = m.get_boolean(vrs, &mut flags)?;
+            for (o, f) in out.iter_mut().zip(flags) {
+                *o = f as fmi2Boolean;
+            }
+            Ok(status)
+        })
+    }
+}
+
+/// fmi2GetString: the model has no String variables.
+///
+/// # Safety
+/// `vr` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetString, |m| {
+            slice_mut(value, nvr, "value[]")?;
+            m.no_strings(slice(vr, nvr, "vr[]")?)
+        })
+    }
+}
+
+/// fmi2SetReal.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    unsafe { guard(c, Call::SetReal, |m| m.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
+}
+
+/// fmi2SetInteger.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    unsafe { guard(c, Call::SetInteger, |m| m.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
+}
+
+/// fmi2SetBoolean.
+///
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SetBoolean, |m| {
+            let flags: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
+            m.set_boolean(slice(vr, nvr, "vr[]")?, &flags)
+        })
+    }
+}
+
+/// fmi2SetString: the model has no String variables.
+///
+/// # Safety
+/// `vr` must be NULL or point to `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SetString, |m| {
+            slice(value, nvr, "value[]")?;
+            m.no_strings(slice(vr, nvr, "vr[]")?)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state (canGetAndSetFMUstate = canSerializeFMUstate = false for now).
+
+/// fmi2GetFMUstate: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe { guard(c, Call::GetFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+}
+
+/// fmi2SetFMUstate: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
+    unsafe { guard(c, Call::SetFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+}
+
+/// fmi2FreeFMUstate: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe { guard(c, Call::FreeFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+}
+
+/// fmi2SerializedFMUstateSize: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, _FMUstate: fmi2FMUstate, _size: *mut usize) -> fmi2Status {
+    unsafe { guard(c, Call::SerializedFMUstateSize, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+}
+
+/// fmi2SerializeFMUstate: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate, _serializedState: *mut fmi2Byte, _size: usize) -> fmi2Status {
+    unsafe { guard(c, Call::SerializeFMUstate, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+}
+
+/// fmi2DeSerializeFMUstate: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, _serializedState: *const fmi2Byte, _size: usize, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe { guard(c, Call::DeSerializeFMUstate, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+}
+
+/// fmi2GetDirectionalDerivative: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe { guard(c, Call::GetDirectionalDerivative, |_| unsupported("providesDirectionalDerivative=\"false\"")) }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-Simulation.
+
+/// fmi2SetRealInputDerivatives: not supported (the inputs are held constant over a step).
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe { guard(c, Call::SetRealInputDerivatives, |_| unsupported("canInterpolateInputs=\"false\"")) }
+}
+
+/// fmi2GetRealOutputDerivatives: not supported.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe { guard(c, Call::GetRealOutputDerivatives, |_| unsupported("maxOutputDerivativeOrder=\"0\"")) }
+}
+
+/// fmi2DoStep.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    // noSetFMUStatePriorToCurrentPoint needs nothing: the instance keeps no history.
+    unsafe { guard(c, Call::DoStep, |m| m.do_step(currentCommunicationPoint, communicationStepSize)) }
+}
+
+/// fmi2CancelStep: the FMU runs synchronously, so there is never a step to cancel.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        guard(c, Call::CancelStep, |_| {
+            Err(Failure::error("no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")"))
+        })
+    }
+}
+
+/// Answer of a status query this FMU cannot give: fmi2Discard with a log line (FMI 2.0,
+/// section 4.2.3).
+fn status_unavailable(m: &Instance, kind: fmi2StatusKind) -> CallResult {
+    let what = match kind {
+        fmi2StatusKind_fmi2DoStepStatus => "fmi2DoStepStatus is only available after fmi2DoStep returned fmi2Pending",
+        fmi2StatusKind_fmi2PendingStatus => "fmi2PendingStatus is only available after fmi2DoStep returned fmi2Pending",
+        fmi2StatusKind_fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime is a Real status",
+        fmi2StatusKind_fmi2Terminated => "fmi2Terminated is a Boolean status",
+        _ => "unknown fmi2StatusKind",
+    };
+    m.log(Status::Discard, LogCategory::StatusDiscard, || format!("status kind {kind}: {what}"));
+    Ok(Status::Discard)
+}
+
+/// fmi2GetStatus.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetStatus, |m| {
+            out(value, "value")?;
+            status_unavailable(m, s)
+        })
+    }
+}
+
+/// fmi2GetRealStatus: answers fmi2LastSuccessfulTime.
+///
+/// # Safety
+/// `c` must be a live instance; `value` NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetRealStatus, |m| {
+            let value = out(value, "value")?;
+            if s == fmi2StatusKind_fmi2LastSuccessfulTime {
+                *value = m.last_successful_time();
+                Ok(Status::Ok)
+            } else {
+                status_unavailable(m, s)
+            }
+        })
+    }
+}
+
+/// fmi2GetIntegerStatus: no Integer status exists in FMI 2.0.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetIntegerStatus, |m| {
+            out(value, "value")?;
+            status_unavailable(m, s)
+        })
+    }
+}
+
+/// fmi2GetBooleanStatus: answers fmi2Terminated (the FMU never asks to stop).
+///
+/// # Safety
+/// `c` must be a live instance; `value` NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetBooleanStatus, |m| {
+            let value = out(value, "value")?;
+            if s == fmi2StatusKind_fmi2Terminated {
+                *value = fmi2False as fmi2Boolean;
+                Ok(Status::Ok)
+            } else {
+                status_unavailable(m, s)
+            }
+        })
+    }
+}
+
+/// fmi2GetStringStatus: there is never a pending step to describe.
+///
+/// # Safety
+/// `c` must be a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetStringStatus, |m| {
+            out(value, "value")?;
+            status_unavailable(m, s)
+        })
+    }
+}
+
+// Every export has exactly the signature of the standard header's typedef.
+const _: () = {
+    let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+    let _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    let _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+    let _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+    let _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+    let _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+    let _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+    let _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+    let _: fmi2TerminateTYPE = Some(fmi2Terminate);
+    let _: fmi2ResetTYPE = Some(fmi2Reset);
+    let _: fmi2GetRealTYPE = Some(fmi2GetReal);
+    let _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+    let _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+    let _: fmi2GetStringTYPE = Some(fmi2GetString);
+    let _: fmi2SetRealTYPE = Some(fmi2SetReal);
+    let _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+    let _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+    let _: fmi2SetStringTYPE = Some(fmi2SetString);
+    let _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+    let _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+    let _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+    let _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+    let _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+    let _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+    let _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+    let _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+    let _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+    let _: fmi2DoStepTYPE = Some(fmi2DoStep);
+    let _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+    let _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+    let _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+    let _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+    let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+    let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+};

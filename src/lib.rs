@@ -1,0 +1,26 @@
+//! # particle-drag-fmu
+//!
+//! A solid sphere moving through a fluid under Schiller–Naumann drag, packaged as an
+//! FMI 2.0 Co-Simulation FMU (model identifier `ParticleDrag`).
+//!
+//! The crate is layered so that each layer can be tested on its own:
+//!
+//! * [`physics`]: the drag law, particle and fluid properties and body forces. Pure functions,
+//!   no FMI types.
+//! * [`solver`]: integration methods that advance a particle state over one interval, the
+//!   step-size controller and the statistics they report.
+//! * [`model`]: the one table that declares every model variable, the FMI 2.0 life-cycle state
+//!   machine and the safe [`model::Instance`] API, which returns `Result`s.
+//! * [`description`]: `modelDescription.xml`, generated from the variable table.
+//! * [`fmi2`]: the 34 exported `extern "C"` functions, each a thin shim that catches
+//!   panics, checks the call against the state machine and delegates to [`model::Instance`].
+
+pub mod description;
+pub mod docs;
+pub mod fmi2;
+pub mod model;
+pub mod physics;
+pub mod solver;
+
+/// The FMI model identifier: the name of the shared library inside the `.fmu`.
+pub const MODEL_IDENTIFIER: &str = "ParticleDrag";

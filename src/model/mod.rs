@@ -1,0 +1,11 @@
+//! The model behind the FMU: the variable table, the life cycle and the safe instance API.
+
+pub mod instance;
+pub mod lifecycle;
+pub mod logging;
+pub mod variables;
+
+pub use instance::{CallResult, Failure, Instance};
+pub use lifecycle::{Call, States};
+pub use logging::{LogCategory, LogSink, Status};
+pub use variables::{VARIABLES, Var};

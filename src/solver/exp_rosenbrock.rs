@@ -1,0 +1,311 @@
+//! The default method: exponential Rosenbrock `exprb43` with embedded error control.
+//!
+//! Hochbruck, Ostermann & Schweitzer, "Exponential Rosenbrock-type methods",
+//! SIAM J. Numer. Anal. 47 (2009) 786–803: a fourth-order method with a third-order embedded
+//! solution, built on the exact Jacobian J of the slip equation at the start of each step.
+//! With g(w) = f(w) − J·w and D_i = g(U_i) − g(w_0):
+//!
+//! ```text
+//! U_2 = w_0 + (h/2)·φ1(hJ/2)·f(w_0)
+//! U_3 = w_0 + h·φ1(hJ)·f(w_0) + h·φ1(hJ)·D_2
+//! w_1 = w_0 + h·φ1(hJ)·f(w_0) + h·φ3(hJ)·(16·D_2 − 2·D_3) + h·φ4(hJ)·(−48·D_2 + 12·D_3)
+//! ```
+//!
+//! and the embedded third-order solution drops the φ4 term, which is therefore the error
+//! estimate. Why this method:
+//!
+//! * Exponential: the linear part is solved exactly, so it is stable for any h/τ (the
+//!   communication step may be 10⁹ relaxation times) and exact in the Stokes regime.
+//! * The Jacobian is cheap and exact here. For −k(|w|)·w/m it is J = −β·(I + α·ŵŵᵀ): two
+//!   eigenvalues, −β(1+α) along the slip and −β across it. Every φ-function of hJ is then two
+//!   scalar φ-functions and a projection, with no matrix exponential.
+//! * Fourth order with local extrapolation, so tight tolerances (1e-9 and below) cost few
+//!   steps; the step doubling of Rosenbrock–Euler with Richardson extrapolation costs three
+//!   steps per attempt and overestimates the error by orders of magnitude.
+//!
+//! Position: the state is augmented with x̃' = w (x̃ = x minus the distance the fluid moves).
+//! The Jacobian of the augmented system is [[0, I], [0, J]], whose φ-functions have the
+//! upper-right block h·φ_{k+1}(hJ), so the position update is closed-form as well.
+
+use crate::physics::Vec3;
+
+use super::phi::{phi_1_to_5, phi1};
+use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
+
+/// Largest number of internal steps in one call of [`Method::advance`].
+pub const MAX_STEPS: u64 = 10_000_000;
+
+/// The error-controlled exponential Rosenbrock method exprb43.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExponentialRosenbrock {
+    /// Relative tolerance of the local error (per step, in velocity and in displacement).
+    pub tolerance: f64,
+    /// The step-size controller.
+    pub controller: StepSizeController,
+    /// The step size to try next; `None` before the first step.
+    pub next_step: Option<f64>,
+}
+
+/// The linearisation of the slip equation at w_0: J = −β·(I + α·ŵŵᵀ).
+#[derive(Clone, Copy, Debug)]
+struct Linearisation {
+    beta: f64,
+    alpha: f64,
+    /// Unit slip direction ŵ, or zero when w_0 = 0 (then α = 0 and J = −β·I).
+    direction: Vec3,
+}
+
+impl Linearisation {
+    #[inline]
+    fn jacobian_times(&self, v: &Vec3) -> Vec3 {
+        -self.beta * (v + self.alpha * self.direction.dot(v) * self.direction)
+    }
+
+    /// Applies a function of J given by its values on the two eigenspaces.
+    #[inline]
+    fn apply(&self, along: f64, across: f64, v: &Vec3) -> Vec3 {
+        across * v + (along - across) * self.direction.dot(v) * self.direction
+    }
+}
+
+/// One trial step: the increments of w and x̃, and the estimated errors of both.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Trial {
+    pub dw: Vec3,
+    pub dx: Vec3,
+    pub error_w: Vec3,
+    pub error_x: Vec3,
+}
+
+impl ExponentialRosenbrock {
+    /// A fresh method with relative tolerance `tolerance`.
+    pub fn new(tolerance: f64) -> Self {
+        Self { tolerance, controller: StepSizeController::for_embedded_order(3), next_step: None }
+    }
+
+    /// One exprb43 step of size `h` from slip velocity `w0` (three drag evaluations).
+    #[inline]
+    pub(crate) fn trial(problem: &Problem, w0: &Vec3, h: f64) -> Trial {
+        let drag = &problem.drag;
+        let e0 = drag.evaluate(w0);
+        let beta = e0.rate(drag.inverse_mass);
+        let lin = Linearisation {
+            beta,
+            alpha: e0.anisotropy(),
+            direction: if e0.speed > 0.0 { w0 / e0.speed } else { Vec3::zeros() },
+        };
+        let f = |w: &Vec3| problem.forcing - drag.evaluate(w).rate(drag.inverse_mass) * w;
+        let f0 = problem.forcing - beta * w0;
+        // D(U) = g(U) − g(w0) = f(U) − f(w0) − J·(U − w0)
+        let remainder = |u: &Vec3| {
+            let du = u - w0;
+            f(u) - f0 - lin.jacobian_times(&du)
+        };
+
+        let z_along = -beta * (1.0 + lin.alpha) * h;
+        let z_across = -beta * h;
+        let pa = phi_1_to_5(z_along);
+        let pc = phi_1_to_5(z_across);
+
+        let u2 = w0 + 0.5 * h * lin.apply(phi1(0.5 * z_along), phi1(0.5 * z_across), &f0);
+        let d2 = remainder(&u2);
+        let phi1_f0 = lin.apply(pa[0], pc[0], &f0);
+        let u3 = w0 + h * (phi1_f0 + lin.apply(pa[0], pc[0], &d2));
+        let d3 = remainder(&u3);
+
+        let n3 = 16.0 * d2 - 2.0 * d3;
+        let n4 = -48.0 * d2 + 12.0 * d3;
+        let error_w = h * lin.apply(pa[3], pc[3], &n4);
+        let error_x = h * h * lin.apply(pa[4], pc[4], &n4);
+        Trial {
+            dw: h * (phi1_f0 + lin.apply(pa[2], pc[2], &n3)) + error_w,
+            dx: h * w0 + h * h * (lin.apply(pa[1], pc[1], &f0) + lin.apply(pa[3], pc[3], &n3)) + error_x,
+            error_w,
+            error_x,
+        }
+    }
+
+    /// A first step size: about one relaxation time of the stiffest direction, at most `h`.
+    fn initial_step(problem: &Problem, state: &State, h: f64) -> f64 {
+        let w0 = state.velocity - problem.fluid_velocity;
+        let e = problem.drag.evaluate(&w0);
+        let rate = e.rate(problem.drag.inverse_mass) * (1.0 + e.anisotropy());
+        if rate > 0.0 { h.min(1.0 / rate) } else { h }
+    }
+
+    /// Normalised error of a trial: ≤ 1 meets the tolerance.
+    ///
+    /// Velocity errors are measured against the velocity scale of the step (the largest of the
+    /// particle velocity, the slip and the terminal slip a/β), displacement errors against
+    /// that scale times h, so that position errors stay relative to the distance travelled.
+    #[inline]
+    fn normalised_error(&self, problem: &Problem, w0: &Vec3, v0: &Vec3, trial: &Trial, h: f64) -> f64 {
+        let w1 = w0 + trial.dw;
+        let beta = problem.drag.evaluate(w0).rate(problem.drag.inverse_mass);
+        let terminal = if beta > 0.0 { problem.forcing.amax() / beta } else { 0.0 };
+        let scale = w0
+            .amax()
+            .max(w1.amax())
+            .max(v0.amax())
+            .max((v0 + trial.dw).amax())
+            .max(terminal)
+            .max(f64::MIN_POSITIVE);
+        let e_v = trial.error_w.amax() / scale;
+        let e_x = trial.error_x.amax() / (scale * h);
+        e_v.max(e_x) / self.tolerance
+    }
+}
+
+impl Method for ExponentialRosenbrock {
+    fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
+        let mut stats = Stats::default();
+        let mut s = 0.0;
+        let mut current = *state;
+        let mut h = self.next_step.unwrap_or_else(|| Self::initial_step(problem, state, interval));
+        let smallest = interval * 1e-14;
+        loop {
+            let remaining = interval - s;
+            // Stretch a step that would leave a sliver, so the last step ends on the point.
+            let last = h >= remaining * (1.0 - 1e-9);
+            let step = if last { remaining } else { h };
+            let w0 = current.velocity - problem.fluid_velocity_at(s);
+            let trial = Self::trial(problem, &w0, step);
+            stats.drag_evaluations += 3;
+            let err = self.normalised_error(problem, &w0, &current.velocity, &trial, step);
+            let finite = err.is_finite()
+                && trial.dw.iter().chain(trial.dx.iter()).all(|c| c.is_finite());
+            let proposal = self.controller.next(step, if finite { err } else { f64::INFINITY });
+            if finite && self.controller.accepts(err) {
+                stats.accepted += 1;
+                let t_new = if last { interval } else { s + step };
+                current = State {
+                    position: current.position + trial.dx + problem.fluid_displacement(s, step),
+                    velocity: w0 + trial.dw + problem.fluid_velocity_at(t_new),
+                };
+                if !current.position.iter().chain(current.velocity.iter()).all(|c| c.is_finite()) {
+                    return Err(SolveError::NonFinite { time: s, state: *state });
+                }
+                s = t_new;
+                if last {
+                    // A step shortened to land on the point says little about the next one.
+                    self.next_step = Some(if step < h { proposal.max(h) } else { proposal });
+                    return Ok((current, stats));
+                }
+                h = proposal;
+            } else {
+                stats.rejected += 1;
+                h = proposal;
+                if !(h >= smallest) {
+                    return Err(SolveError::StepSizeUnderflow { time: s, step: h });
+                }
+            }
+            if stats.attempts() >= MAX_STEPS {
+                return Err(SolveError::TooManySteps { time: s, limit: MAX_STEPS });
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{BodyForces, Fluid, Particle};
+
+    fn air() -> Fluid {
+        Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 }
+    }
+
+    /// Closed-form slip speed of a particle decelerating in still fluid with drag alone.
+    ///
+    /// dw/dt = −c·w·(1 + b·w^p) integrates to y(t) = y0·e^(−c·p·t) with y = w^p/(1 + b·w^p).
+    fn decelerating_speed(problem: &Problem, w0: f64, t: f64) -> f64 {
+        let p = crate::physics::drag::SN_EXPONENT;
+        let c = problem.drag.stokes_rate();
+        let b = crate::physics::drag::SN_COEFFICIENT * problem.drag.reynolds_per_speed.powf(p);
+        let y0 = w0.powf(p) / (1.0 + b * w0.powf(p));
+        let y = y0 * (-c * p * t).exp();
+        (y / (1.0 - b * y)).powf(1.0 / p)
+    }
+
+    fn sand(radius: f64) -> Particle {
+        Particle { radius, density: 2650.0 }
+    }
+
+    #[test]
+    fn fixed_steps_converge_with_order_four() {
+        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let w0 = 2.0;
+        let t_end = 0.05;
+        let exact = decelerating_speed(&problem, w0, t_end);
+        let error = |n: usize| {
+            let h = t_end / n as f64;
+            let mut w = Vec3::new(w0, 0.0, 0.0);
+            for _ in 0..n {
+                w += ExponentialRosenbrock::trial(&problem, &w, h).dw;
+            }
+            (w.x - exact).abs() / exact
+        };
+        let errors: Vec<f64> = [2, 4, 8, 16].iter().map(|&n| error(n)).collect();
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!(order > 3.7, "observed order {order} from errors {errors:?}");
+        }
+    }
+
+    #[test]
+    fn adaptive_steps_meet_the_tolerance_on_the_closed_form() {
+        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        for &tol in &[1e-6, 1e-9, 1e-11] {
+            let mut method = ExponentialRosenbrock::new(tol);
+            let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(0.0, 3.0, 0.0) };
+            let mut t = 0.0;
+            for _ in 0..20 {
+                state = method.advance(&problem, &state, 0.01).unwrap().0;
+                t += 0.01;
+                let exact = decelerating_speed(&problem, 3.0, t);
+                let rel = (state.velocity.y - exact).abs() / 3.0;
+                assert!(rel < 10.0 * tol, "tol {tol}: error {rel:e} at t = {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn stays_stable_when_the_step_is_a_billion_relaxation_times() {
+        let particle = sand(0.1e-6);
+        let fluid = air();
+        let g = Vec3::new(0.0, 0.0, -9.80665);
+        let body = BodyForces { gravity: Some(g), buoyancy: true };
+        let problem = Problem::new(&particle, &fluid, &body, Vec3::zeros());
+        let tau = particle.stokes_time(fluid.viscosity);
+        let h = 1e9 * tau;
+        let mut method = ExponentialRosenbrock::new(1e-9);
+        let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(1.0, 0.0, 0.0) };
+        for _ in 0..5 {
+            state = method.advance(&problem, &state, h).unwrap().0;
+            assert!(state.velocity.iter().all(|c| c.is_finite()));
+        }
+        // Terminal velocity by bisection on k(v)·v = m·g·(1 − ρf/ρp), independent of the solver.
+        let weight = particle.mass() * 9.80665 * (1.0 - fluid.density / particle.density);
+        let law = problem.drag;
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if law.evaluate(&Vec3::new(0.0, 0.0, mid)).coefficient * mid < weight { lo = mid } else { hi = mid }
+        }
+        let terminal = 0.5 * (lo + hi);
+        assert!((-state.velocity.z / terminal - 1.0).abs() < 1e-9, "{} vs {terminal}", state.velocity.z);
+        assert!(state.velocity.x.abs() < 1e-9 * terminal);
+    }
+
+    #[test]
+    fn rest_in_still_fluid_stays_exactly_at_rest() {
+        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let mut method = ExponentialRosenbrock::new(1e-9);
+        let start = State { position: Vec3::new(1.0, 2.0, 3.0), velocity: Vec3::zeros() };
+        let mut state = start;
+        for _ in 0..1000 {
+            state = method.advance(&problem, &state, 10.0).unwrap().0;
+        }
+        assert_eq!(state, start);
+    }
+}
