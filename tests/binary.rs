@@ -1,0 +1,120 @@
+//! Checks of the packaged `.fmu` as a file: its layout, the shared library's exports, the glibc
+//! symbol versions it needs and the libraries it links.
+//!
+//! The library must load on every Linux an FMI master still runs on (RHEL 8 has glibc 2.28,
+//! older cluster nodes less), so nothing newer than GLIBC_2.17, the manylinux2014 baseline.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::Command;
+
+/// The 34 functions of the FMI 2.0 Co-Simulation API (fmi2Functions.h, common and CS parts).
+const FMI2_CS_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+    "fmi2Reset", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal",
+    "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
+    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+];
+
+/// The only libraries the FMU may need at run time.
+const ALLOWED_NEEDED: [&str; 6] =
+    ["libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2"];
+
+fn fmu_path() -> PathBuf {
+    std::env::var_os("PARTICLE_DRAG_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/ParticleDrag.fmu"))
+}
+
+fn archive() -> zip::ZipArchive<std::fs::File> {
+    let path = fmu_path();
+    let file = std::fs::File::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package` first)", path.display()));
+    zip::ZipArchive::new(file).expect("the .fmu is a zip archive")
+}
+
+/// The packaged shared library, extracted to a temporary file of its own for test `tag`.
+fn extracted_library(tag: &str) -> PathBuf {
+    let mut zip = archive();
+    let mut entry = zip.by_name("binaries/linux64/ParticleDrag.so").expect("binaries/linux64/ParticleDrag.so");
+    let mut bytes = Vec::new();
+    entry.read_to_end(&mut bytes).unwrap();
+    let path = std::env::temp_dir().join(format!("ParticleDrag-{tag}-{}.so", std::process::id()));
+    std::fs::write(&path, bytes).unwrap();
+    path
+}
+
+fn objdump(args: &[&str], library: &PathBuf) -> String {
+    let out = Command::new("objdump").args(args).arg(library).output().expect("objdump (binutils) is installed");
+    assert!(out.status.success(), "objdump {args:?} failed");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn archive_has_the_standard_layout() {
+    let zip = archive();
+    let mut names: Vec<&str> = zip.file_names().collect();
+    names.sort();
+    assert_eq!(names, ["binaries/linux64/ParticleDrag.so", "documentation/index.html", "modelDescription.xml"]);
+}
+
+#[test]
+fn packaged_description_is_the_generated_one() {
+    let mut zip = archive();
+    let mut text = String::new();
+    zip.by_name("modelDescription.xml").unwrap().read_to_string(&mut text).unwrap();
+    assert_eq!(text, particle_drag_fmu::description::model_description());
+}
+
+#[test]
+fn exports_exactly_the_34_fmi2_functions() {
+    let lib = extracted_library("exports");
+    let table = objdump(&["-T"], &lib);
+    let mut exported: Vec<String> = table
+        .lines()
+        .filter(|l| l.contains(" DF ") && !l.contains("*UND*"))
+        .filter_map(|l| l.split_whitespace().last().map(str::to_string))
+        .collect();
+    exported.sort();
+    let mut want: Vec<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    want.sort();
+    assert_eq!(exported, want);
+    // No exported data objects either.
+    let objects: Vec<&str> = table.lines().filter(|l| l.contains(" DO ") && !l.contains("*UND*")).collect();
+    assert!(objects.is_empty(), "unexpected exported objects: {objects:?}");
+    std::fs::remove_file(lib).ok();
+}
+
+#[test]
+fn needs_nothing_newer_than_glibc_2_17() {
+    let lib = extracted_library("glibc");
+    let table = objdump(&["-T"], &lib);
+    let mut newest = (0u32, 0u32);
+    for word in table.split_whitespace() {
+        let word = word.trim_matches(|c| c == '(' || c == ')');
+        if let Some(version) = word.strip_prefix("GLIBC_") {
+            let mut parts = version.split('.').map(|p| p.parse::<u32>().unwrap_or(0));
+            let v = (parts.next().unwrap_or(0), parts.next().unwrap_or(0));
+            assert!(v <= (2, 17), "needs GLIBC_{version}: {}", table.lines().find(|l| l.contains(word)).unwrap_or(""));
+            newest = newest.max(v);
+        }
+    }
+    assert!(newest >= (2, 2), "no GLIBC versions found at all: is this the right file?");
+    std::fs::remove_file(lib).ok();
+}
+
+#[test]
+fn links_only_the_c_runtime() {
+    let lib = extracted_library("needed");
+    let headers = objdump(&["-p"], &lib);
+    let needed: Vec<&str> = headers.lines().filter_map(|l| l.trim().strip_prefix("NEEDED")).map(str::trim).collect();
+    assert!(!needed.is_empty());
+    for n in &needed {
+        assert!(ALLOWED_NEEDED.contains(n), "unexpected NEEDED library {n}");
+    }
+    std::fs::remove_file(lib).ok();
+}
