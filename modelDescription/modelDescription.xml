@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{f4eedd13-24c1-af41-6ee2-607893b0230e}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{8c276fa6-3a47-e400-2d18-3f9420675767}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>

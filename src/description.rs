@@ -24,13 +24,13 @@ use crate::model::variables::{BaseType, Causality, Initial, Unit, VARIABLES, Var
 pub const CO_SIMULATION_FLAGS: &[(&str, &str)] = &[
     ("needsExecutionTool", "false"),
     ("canHandleVariableCommunicationStepSize", "true"),
-    ("canInterpolateInputs", "false"),
-    ("maxOutputDerivativeOrder", "0"),
+    ("canInterpolateInputs", "true"),
+    ("maxOutputDerivativeOrder", "1"),
     ("canRunAsynchronuously", "false"),
     ("canBeInstantiatedOnlyOncePerProcess", "false"),
     ("canNotUseMemoryManagementFunctions", "true"),
-    ("canGetAndSetFMUstate", "false"),
-    ("canSerializeFMUstate", "false"),
+    ("canGetAndSetFMUstate", "true"),
+    ("canSerializeFMUstate", "true"),
     ("providesDirectionalDerivative", "false"),
 ];
 

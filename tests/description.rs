@@ -24,7 +24,8 @@ fn parses_back_to_the_variable_table() {
     let cs = md.co_simulation.as_ref().expect("a CoSimulation element");
     assert_eq!(cs.model_identifier, particle_drag_fmu::MODEL_IDENTIFIER);
     assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
-    assert_eq!(cs.can_get_and_set_fmu_state, Some(false));
+    assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
+    assert_eq!(cs.can_serialize_fmu_state, Some(true));
     assert_eq!(md.model_variables.variables.len(), VARIABLES.len());
     for (vr, (sv, v)) in md.model_variables.variables.iter().zip(VARIABLES).enumerate() {
         assert_eq!(sv.name, v.name);

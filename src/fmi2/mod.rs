@@ -385,60 +385,113 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
 }
 
 // ---------------------------------------------------------------------------------------------
-// FMU state (canGetAndSetFMUstate = canSerializeFMUstate = false for now).
+// FMU state. The instance keeps the states; the master's fmi2FMUstate is a handle into them.
 
-/// fmi2GetFMUstate: not supported.
-///
-/// # Safety
-/// `c` must be a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::GetFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+fn handle(state: fmi2FMUstate) -> Option<u64> {
+    (!state.is_null()).then_some(state as usize as u64)
 }
 
-/// fmi2SetFMUstate: not supported.
-///
-/// # Safety
-/// `c` must be a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::SetFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+fn as_state(handle: u64) -> fmi2FMUstate {
+    handle as usize as fmi2FMUstate
 }
 
-/// fmi2FreeFMUstate: not supported.
-///
-/// # Safety
-/// `c` must be a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::FreeFMUstate, |_| unsupported("canGetAndSetFMUstate=\"false\"")) }
+fn required(state: fmi2FMUstate) -> CallResult<u64> {
+    handle(state).ok_or_else(|| Failure::error("FMUstate is NULL"))
 }
 
-/// fmi2SerializedFMUstateSize: not supported.
+/// fmi2GetFMUstate: a new state, or an update of `*FMUstate` when it is not NULL.
 ///
 /// # Safety
-/// `c` must be a live instance.
+/// `c` must be a live instance; `FMUstate` NULL or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, _FMUstate: fmi2FMUstate, _size: *mut usize) -> fmi2Status {
-    unsafe { guard(c, Call::SerializedFMUstateSize, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard(c, Call::GetFMUstate, |m| {
+            let slot = out(FMUstate, "FMUstate")?;
+            *slot = as_state(m.get_fmu_state(handle(*slot))?);
+            Ok(Status::Ok)
+        })
+    }
 }
 
-/// fmi2SerializeFMUstate: not supported.
+/// fmi2SetFMUstate.
 ///
 /// # Safety
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate, _serializedState: *mut fmi2Byte, _size: usize) -> fmi2Status {
-    unsafe { guard(c, Call::SerializeFMUstate, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    unsafe { guard(c, Call::SetFMUstate, |m| m.set_fmu_state(required(FMUstate)?)) }
 }
 
-/// fmi2DeSerializeFMUstate: not supported.
+/// fmi2FreeFMUstate: frees `*FMUstate` and sets it to NULL (NULL is a no-op).
 ///
 /// # Safety
-/// `c` must be a live instance.
+/// `c` must be a live instance; `FMUstate` NULL or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, _serializedState: *const fmi2Byte, _size: usize, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::DeSerializeFMUstate, |_| unsupported("canSerializeFMUstate=\"false\"")) }
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard(c, Call::FreeFMUstate, |m| {
+            let slot = out(FMUstate, "FMUstate")?;
+            let Some(h) = handle(*slot) else { return Ok(Status::Ok) };
+            m.free_fmu_state(h)?;
+            *slot = std::ptr::null_mut();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// fmi2SerializedFMUstateSize.
+///
+/// # Safety
+/// `c` must be a live instance; `size` NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SerializedFMUstateSize, |m| {
+            let size = out(size, "size")?;
+            *size = m.serialize_fmu_state(required(FMUstate)?)?.len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// fmi2SerializeFMUstate: writes the state's bytes into `serializedState[0..size]`.
+///
+/// # Safety
+/// `c` must be a live instance; `serializedState` NULL or `size` writable bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+    unsafe {
+        guard(c, Call::SerializeFMUstate, |m| {
+            let bytes = m.serialize_fmu_state(required(FMUstate)?)?;
+            if size < bytes.len() {
+                return Err(Failure::error(format!(
+                    "size = {size} is smaller than the {} bytes fmi2SerializedFMUstateSize gives",
+                    bytes.len()
+                )));
+            }
+            let buffer = slice_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
+            buffer.copy_from_slice(&bytes);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// fmi2DeSerializeFMUstate: a state from bytes (new, or over `*FMUstate` when not NULL).
+///
+/// # Safety
+/// `c` must be a live instance; `serializedState` NULL or `size` readable bytes; `FMUstate`
+/// NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard(c, Call::DeSerializeFMUstate, |m| {
+            let slot = out(FMUstate, "FMUstate")?;
+            let bytes = slice(serializedState as *const u8, size, "serializedState")?;
+            *slot = as_state(m.deserialize_fmu_state(bytes, handle(*slot))?);
+            Ok(Status::Ok)
+        })
+    }
 }
 
 /// fmi2GetDirectionalDerivative: not supported.
@@ -461,34 +514,42 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 // ---------------------------------------------------------------------------------------------
 // Co-Simulation.
 
-/// fmi2SetRealInputDerivatives: not supported (the inputs are held constant over a step).
+/// fmi2SetRealInputDerivatives: first derivatives of the fluid velocity inputs.
 ///
 /// # Safety
-/// `c` must be a live instance.
+/// `vr`, `order` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::SetRealInputDerivatives, |_| unsupported("canInterpolateInputs=\"false\"")) }
+    unsafe {
+        guard(c, Call::SetRealInputDerivatives, |m| {
+            m.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
+        })
+    }
 }
 
-/// fmi2GetRealOutputDerivatives: not supported.
+/// fmi2GetRealOutputDerivatives: first derivatives of the Real outputs.
 ///
 /// # Safety
-/// `c` must be a live instance.
+/// `vr`, `order` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::GetRealOutputDerivatives, |_| unsupported("maxOutputDerivativeOrder=\"0\"")) }
+    unsafe {
+        guard(c, Call::GetRealOutputDerivatives, |m| {
+            m.get_real_output_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?)
+        })
+    }
 }
 
 /// fmi2DoStep.

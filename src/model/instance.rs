@@ -3,8 +3,11 @@
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
 use crate::solver::{ExponentialRosenbrock, Method, Problem, State};
 
+use std::collections::BTreeMap;
+
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
+use super::snapshot::{self, Snapshot};
 use super::variables::{BaseType, COUNT, Causality, VARIABLES, Var, Variable};
 
 /// A failed call: fmi2Error or fmi2Fatal, with the message for the log.
@@ -26,6 +29,10 @@ impl Failure {
 /// What every call returns: a non-failing status, or a failure.
 pub type CallResult<T = Status> = Result<T, Failure>;
 
+/// With the `fault-injection` feature, an fmi2DoStep of this size panics (test builds only).
+#[cfg(feature = "fault-injection")]
+pub const INJECTED_FAULT_STEP: f64 = 1.234_567e-300;
+
 /// Relative tolerance when comparing a master's communication point with the FMU's time.
 const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -41,7 +48,19 @@ pub struct Instance {
     stop_time: Option<f64>,
     master_tolerance: Option<f64>,
     solver: ExponentialRosenbrock,
+    /// du_f/dt of the fluid velocity inputs over the next step (fmi2SetRealInputDerivatives).
+    input_derivatives: Vec3,
+    /// FMU states held for the master, by handle. The handle is what the master sees as its
+    /// `fmi2FMUstate` pointer, so a foreign or freed pointer is an unknown handle, never memory.
+    fmu_states: BTreeMap<u64, Snapshot>,
+    last_handle: u64,
 }
+
+/// The FMU states an instance keeps at most, so that a master that never frees them cannot
+/// exhaust memory.
+pub const MAX_FMU_STATES: usize = 100_000;
+
+const FLUID_VELOCITY: [Var; 3] = [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ];
 
 fn start_values() -> [f64; COUNT] {
     std::array::from_fn(|i| VARIABLES[i].start.unwrap_or(0.0))
@@ -49,7 +68,8 @@ fn start_values() -> [f64; COUNT] {
 
 fn fmt_value(var: &Variable, value: f64) -> String {
     match var.unit {
-        Some(unit) => format!("{value:e} {}", unit.symbol()),
+        Some(unit) if unit != super::variables::Unit::One => format!("{value:e} {}", unit.symbol()),
+        Some(_) => format!("{value:e}"),
         None => format!("{value}"),
     }
 }
@@ -67,6 +87,9 @@ impl Instance {
             stop_time: None,
             master_tolerance: None,
             solver: ExponentialRosenbrock::new(1e-9),
+            input_derivatives: Vec3::zeros(),
+            fmu_states: BTreeMap::new(),
+            last_handle: 0,
         };
         instance.restore_start();
         instance
@@ -80,6 +103,7 @@ impl Instance {
         self.stop_time = None;
         self.master_tolerance = None;
         self.solver = ExponentialRosenbrock::new(self.value(Var::SolverTolerance));
+        self.input_derivatives = Vec3::zeros();
         self.load_initial_state();
     }
 
@@ -245,6 +269,14 @@ impl Instance {
                 Var::Reynolds => drag.1,
                 _ => self.value(var),
             };
+            if !value.is_finite() {
+                return Err(Failure::error(format!(
+                    "{} = {value} overflows f64 at the current state and inputs (velocity {:?} m/s, fluid velocity {:?} m/s)",
+                    var.def().name,
+                    self.vec3(Var::VelocityX).as_slice(),
+                    self.vec3(Var::FluidVelocityX).as_slice()
+                )));
+            }
             *slot = convert(value);
         }
         Ok(Status::Ok)
@@ -311,6 +343,10 @@ impl Instance {
         }
         for (var, &value) in vars.into_iter().zip(values) {
             self.values[var as usize] = value;
+            // A value set without a derivative holds until the next communication point.
+            if let Some(i) = FLUID_VELOCITY.iter().position(|v| *v == var) {
+                self.input_derivatives[i] = 0.0;
+            }
         }
         Ok(Status::Ok)
     }
@@ -401,6 +437,10 @@ impl Instance {
 
     /// fmi2DoStep: advances from `t` (which must be the FMU's time) by `h`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        #[cfg(feature = "fault-injection")]
+        if h == INJECTED_FAULT_STEP {
+            panic!("injected fault at t = {t}");
+        }
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h:e} must be a finite number > 0")));
         }
@@ -421,7 +461,7 @@ impl Instance {
         for var in [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ, Var::FluidDensity, Var::FluidViscosity] {
             self.check_value(var, self.value(var))?;
         }
-        let problem = Problem::new(&self.particle(), &self.fluid(), &self.body_forces(), Vec3::zeros());
+        let problem = Problem::new(&self.particle(), &self.fluid(), &self.body_forces(), self.input_derivatives);
         let mut solver = self.solver;
         let (next, stats) = solver
             .advance(&problem, &self.particle_state(), h)
@@ -430,6 +470,9 @@ impl Instance {
         self.set_vec3(Var::PositionX, &next.position);
         self.set_vec3(Var::VelocityX, &next.velocity);
         self.values[Var::SolverSteps as usize] = stats.accepted.min(i32::MAX as u64) as f64;
+        // The inputs as the FMU extrapolated them to the end of the step.
+        let fluid_end = problem.fluid_velocity_at(h);
+        self.set_vec3(Var::FluidVelocityX, &fluid_end);
         self.time = t + h;
         self.log(Status::Ok, LogCategory::Solver, || {
             format!(
@@ -442,6 +485,201 @@ impl Instance {
             )
         });
         Ok(Status::Ok)
+    }
+
+    /// fmi2SetRealInputDerivatives: first derivatives of the fluid velocity inputs, applied
+    /// over the next step(s) until the input is set again. Derivatives of the fluid density and
+    /// viscosity can only be zero: those inputs are held constant over a step.
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        let mut updates = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let var = self.variable(vr, BaseType::Real)?;
+            let name = var.def().name;
+            if var.def().causality != Causality::Input {
+                return Err(Failure::error(format!("{name} is not an input")));
+            }
+            if order != 1 {
+                return Err(Failure::error(format!(
+                    "derivative order {order} of {name}: only first derivatives are supported"
+                )));
+            }
+            if !value.is_finite() {
+                return Err(Failure::error(format!("d({name})/dt = {value} must be finite")));
+            }
+            match FLUID_VELOCITY.iter().position(|v| *v == var) {
+                Some(i) => updates.push((i, value)),
+                None if value == 0.0 => {}
+                None => {
+                    return Err(Failure::error(format!(
+                        "d({name})/dt = {value:e}: {name} is held constant over a step; only the fluid velocity can vary"
+                    )));
+                }
+            }
+        }
+        for (i, value) in updates {
+            self.input_derivatives[i] = value;
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetRealOutputDerivatives: first time derivatives of the Real outputs at the current
+    /// time (the position's is the velocity, the velocity's the acceleration, and so on).
+    pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
+        let fluid = self.fluid();
+        let problem = Problem::new(&self.particle(), &fluid, &self.body_forces(), self.input_derivatives);
+        let v = self.vec3(Var::VelocityX);
+        let w = v - fluid.velocity;
+        let e = problem.drag.evaluate(&w);
+        // dw/dt = a − β·w, and dv/dt = dw/dt + du_f/dt.
+        let w_rate = problem.forcing - e.rate(problem.drag.inverse_mass) * w;
+        let acceleration = w_rate + self.input_derivatives;
+        let direction = if e.speed > 0.0 { w / e.speed } else { Vec3::zeros() };
+        let speed_rate = direction.dot(&w_rate);
+        // d(−k(|w|)·w)/dt = −k·(ẇ + α·(ŵ·ẇ)·ŵ).
+        let force_rate = -e.coefficient * (w_rate + e.anisotropy() * speed_rate * direction);
+        for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let var = self.variable(vr, BaseType::Real)?;
+            let name = var.def().name;
+            if var.def().causality != Causality::Output {
+                return Err(Failure::error(format!("{name} is not an output")));
+            }
+            if order != 1 {
+                return Err(Failure::error(format!(
+                    "derivative order {order} of {name}: maxOutputDerivativeOrder is 1"
+                )));
+            }
+            let i = var as usize;
+            let component = |first: Var| i - first as usize;
+            *slot = match var {
+                Var::PositionX | Var::PositionY | Var::PositionZ => v[component(Var::PositionX)],
+                Var::VelocityX | Var::VelocityY | Var::VelocityZ => acceleration[component(Var::VelocityX)],
+                Var::DragForceX | Var::DragForceY | Var::DragForceZ => force_rate[component(Var::DragForceX)],
+                Var::Reynolds => problem.drag.reynolds_per_speed * speed_rate,
+                _ => unreachable!("every Real output is listed"),
+            };
+        }
+        Ok(Status::Ok)
+    }
+
+    /// The instance's future as plain values.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            state: self.state.bits(),
+            values: self.values.to_vec(),
+            input_derivatives: self.input_derivatives.into(),
+            start_time: self.start_time,
+            time: self.time,
+            stop_time: self.stop_time,
+            master_tolerance: self.master_tolerance,
+            solver_tolerance: self.solver.tolerance,
+            solver_next_step: self.solver.next_step,
+        }
+    }
+
+    /// Checks everything in `s` before any of it is used.
+    fn check_snapshot(s: &Snapshot) -> CallResult<(States, [f64; COUNT])> {
+        let bad = |why: String| Err(Failure::error(format!("invalid FMU state: {why}")));
+        let Some(state) = States::from_bits(s.state).filter(|st| {
+            [States::INSTANTIATED, States::INITIALIZATION_MODE, States::STEP_COMPLETE, States::STEP_FAILED, States::TERMINATED]
+                .contains(st)
+        }) else {
+            return bad(format!("life-cycle state bits {:#x}", s.state));
+        };
+        let Ok(values) = <[f64; COUNT]>::try_from(s.values.as_slice()) else {
+            return bad(format!("{} values for {COUNT} variables", s.values.len()));
+        };
+        for var in Var::ALL {
+            let value = values[*var as usize];
+            let def = var.def();
+            let wrong = match def.causality {
+                Causality::Output => !value.is_finite(),
+                _ => def.domain.violation(value).is_some(),
+            } || (def.base == BaseType::Boolean && value != 0.0 && value != 1.0);
+            if wrong {
+                return bad(format!("{} = {value}", def.name));
+            }
+        }
+        let times_ok = s.start_time.is_finite()
+            && s.time.is_finite()
+            && s.stop_time.is_none_or(f64::is_finite)
+            && s.master_tolerance.is_none_or(|t| t.is_finite() && t > 0.0)
+            && s.solver_tolerance.is_finite()
+            && s.solver_tolerance > 0.0
+            && s.solver_next_step.is_none_or(|h| h.is_finite() && h > 0.0)
+            && s.input_derivatives.iter().all(|d| d.is_finite());
+        if !times_ok {
+            return bad("non-finite or non-positive time, tolerance, step or derivative".into());
+        }
+        Ok((state, values))
+    }
+
+    /// Makes `s` the instance's state (fmi2SetFMUstate, and the second half of
+    /// fmi2DeSerializeFMUstate + fmi2SetFMUstate). Nothing changes when `s` is invalid.
+    pub fn restore(&mut self, s: &Snapshot) -> CallResult {
+        let (state, values) = Self::check_snapshot(s)?;
+        self.state = state;
+        self.values = values;
+        self.input_derivatives = Vec3::from(s.input_derivatives);
+        self.start_time = s.start_time;
+        self.time = s.time;
+        self.stop_time = s.stop_time;
+        self.master_tolerance = s.master_tolerance;
+        self.solver = ExponentialRosenbrock::new(s.solver_tolerance);
+        self.solver.next_step = s.solver_next_step;
+        Ok(Status::Ok)
+    }
+
+    fn store_state(&mut self, existing: Option<u64>, s: Snapshot) -> CallResult<u64> {
+        if let Some(handle) = existing {
+            let slot = self.held_state(handle)?;
+            *slot = s;
+            return Ok(handle);
+        }
+        if self.fmu_states.len() >= MAX_FMU_STATES {
+            return Err(Failure::error(format!("{MAX_FMU_STATES} FMU states are held already: free some first")));
+        }
+        self.last_handle += 1;
+        self.fmu_states.insert(self.last_handle, s);
+        Ok(self.last_handle)
+    }
+
+    fn held_state(&mut self, handle: u64) -> CallResult<&mut Snapshot> {
+        self.fmu_states
+            .get_mut(&handle)
+            .ok_or_else(|| Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)")))
+    }
+
+    /// fmi2GetFMUstate: stores the current state under a new handle, or over `existing`.
+    pub fn get_fmu_state(&mut self, existing: Option<u64>) -> CallResult<u64> {
+        let s = self.snapshot();
+        self.store_state(existing, s)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_fmu_state(&mut self, handle: u64) -> CallResult {
+        let s = self.held_state(handle)?.clone();
+        self.restore(&s)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_fmu_state(&mut self, handle: u64) -> CallResult {
+        self.fmu_states
+            .remove(&handle)
+            .map(|_| Status::Ok)
+            .ok_or_else(|| Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed already?)")))
+    }
+
+    /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state.
+    pub fn serialize_fmu_state(&mut self, handle: u64) -> CallResult<Vec<u8>> {
+        let s = self.held_state(handle)?;
+        Ok(snapshot::encode(s, crate::description::guid()))
+    }
+
+    /// fmi2DeSerializeFMUstate: a held state from bytes, checked whole before it is kept.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: Option<u64>) -> CallResult<u64> {
+        let s = snapshot::decode(bytes, crate::description::guid()).map_err(Failure::error)?;
+        Self::check_snapshot(&s)?;
+        self.store_state(existing, s)
     }
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the end of the last completed step.

@@ -28,6 +28,16 @@ impl States {
         States(self.0 | other.0)
     }
 
+    /// The raw bits.
+    pub const fn bits(self) -> u8 {
+        self.0
+    }
+
+    /// The single state with these bits, if they name one.
+    pub fn from_bits(bits: u8) -> Option<States> {
+        (bits.count_ones() == 1 && bits < (1 << 7)).then_some(States(bits))
+    }
+
     /// Whether `state` is in this set.
     pub const fn contains(self, state: States) -> bool {
         self.0 & state.0 != 0
@@ -85,12 +95,12 @@ pub enum Call {
     GetStringStatus,
 }
 
-const ANY_LIVE: States = States::INSTANTIATED
+const ANY_LIVE_OK: States = States::INSTANTIATED
     .or(States::INITIALIZATION_MODE)
     .or(States::STEP_COMPLETE)
     .or(States::STEP_FAILED)
-    .or(States::TERMINATED)
-    .or(States::ERROR);
+    .or(States::TERMINATED);
+const ANY_LIVE: States = ANY_LIVE_OK.or(States::ERROR);
 const INITIALIZED: States = States::STEP_COMPLETE.or(States::STEP_FAILED).or(States::TERMINATED);
 const SETTABLE: States = States::INSTANTIATED.or(States::INITIALIZATION_MODE).or(States::STEP_COMPLETE);
 const READABLE: States = States::INITIALIZATION_MODE.or(INITIALIZED).or(States::ERROR);
@@ -107,8 +117,10 @@ impl Call {
             Call::Terminate => States::STEP_COMPLETE.or(States::STEP_FAILED),
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => READABLE,
             Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SETTABLE,
-            Call::GetFMUstate
-            | Call::SetFMUstate
+            // A state taken after an error would restore the error: refuse it (FMI 2.0 section
+            // 2.1.3 speaks of states stored "in non-erroneous state").
+            Call::GetFMUstate => ANY_LIVE_OK,
+            Call::SetFMUstate
             | Call::FreeFMUstate
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate

@@ -3,6 +3,7 @@
 pub mod instance;
 pub mod lifecycle;
 pub mod logging;
+pub mod snapshot;
 pub mod variables;
 
 pub use instance::{CallResult, Failure, Instance};

@@ -1,0 +1,73 @@
+//! Log categories through the C ABI: fmi2SetDebugLogging per category, the solver's
+//! statistics, and messages that reach the master intact.
+
+mod support;
+
+use std::ffi::CString;
+
+use particle_drag_fmu::fmi2::*;
+use particle_drag_fmu::model::Var;
+use support::{ERROR, Fmu, OK, messages};
+
+fn set_logging(fmu: &Fmu, on: bool, categories: &[&str]) -> u32 {
+    let names: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();
+    let ptrs: Vec<*const std::ffi::c_char> = names.iter().map(|c| c.as_ptr()).collect();
+    unsafe { fmi2SetDebugLogging(fmu.c, on as i32, ptrs.len(), ptrs.as_ptr()) }
+}
+
+#[test]
+fn debug_categories_are_off_until_switched_on_one_by_one() {
+    let fmu = Fmu::new("log-solver");
+    fmu.initialise();
+    assert_eq!(fmu.step(0.0, 0.01), OK);
+    assert!(messages("log-solver").is_empty(), "{:?}", messages("log-solver"));
+
+    assert_eq!(set_logging(&fmu, true, &["logSolver"]), OK);
+    assert_eq!(fmu.step(0.01, 0.01), OK);
+    let log = messages("log-solver");
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert!(log[0].contains("accepted") && log[0].contains("rejected"), "{log:?}");
+
+    assert_eq!(set_logging(&fmu, true, &["logCalls"]), OK);
+    assert_eq!(set_logging(&fmu, false, &["logSolver"]), OK);
+    assert_eq!(fmu.step(0.02, 0.01), OK);
+    let log = messages("log-solver");
+    assert!(log.iter().skip(1).any(|m| m.contains("fmi2DoStep")), "{log:?}");
+    assert!(!log.iter().skip(1).any(|m| m.contains("accepted")), "{log:?}");
+}
+
+#[test]
+fn solver_log_reports_rejections_after_an_input_jump() {
+    let fmu = Fmu::new("log-reject");
+    fmu.initialise();
+    assert_eq!(set_logging(&fmu, true, &["logSolver"]), OK);
+    for i in 0..10 {
+        assert_eq!(fmu.step(i as f64 * 0.1, 0.1), OK);
+    }
+    // A sudden 30 m/s gust: the step size the controller carried over is far too long.
+    assert_eq!(fmu.set(Var::FluidVelocityX, 30.0), OK);
+    assert_eq!(fmu.step(1.0, 0.1), OK);
+    let last = messages("log-reject").pop().unwrap();
+    let rejected: u64 = last.split(" rejected").next().unwrap().rsplit(' ').next().unwrap().parse().unwrap();
+    assert!(rejected > 0, "{last}");
+}
+
+#[test]
+fn unknown_category_is_an_error_naming_it() {
+    let fmu = Fmu::new("log-unknown");
+    assert_eq!(set_logging(&fmu, true, &["logEverything%s%n"]), ERROR);
+    let log = messages("log-unknown");
+    // The name arrives verbatim: the message is passed as an argument to "%s", not as format.
+    assert!(log.iter().any(|m| m.contains("logEverything%s%n") && m.contains("logSolver")), "{log:?}");
+}
+
+#[test]
+fn error_messages_name_the_function_the_variable_and_the_value() {
+    let fmu = Fmu::new("log-error");
+    assert_eq!(fmu.set(Var::ParticleRadius, -2e-6), ERROR);
+    let log = messages("log-error");
+    assert!(
+        log.iter().any(|m| m.contains("fmi2SetReal") && m.contains("particle.radius") && m.contains("-2e-6")),
+        "{log:?}"
+    );
+}
