@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{8c276fa6-3a47-e400-2d18-3f9420675767}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{d27bf24c-478d-2f34-ca46-df01952a29e7}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
@@ -24,6 +27,18 @@
       <BaseUnit/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="exponential_rosenbrock" value="1" description="Exponential Rosenbrock exprb43: 4th order, error-controlled (solver.tolerance), unconditionally stable (default)"/>
+        <Item name="exponential_euler" value="2" description="Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"/>
+        <Item name="velocity_verlet" value="3" description="Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h &lt; 2/beta"/>
+        <Item name="explicit_euler" value="4" description="Explicit Euler: 1st order, fixed step, stable for h &lt; 2/beta"/>
+        <Item name="rk4" value="5" description="Classic Runge-Kutta: 4th order, fixed step, stable for h &lt; 2.785/beta"/>
+        <Item name="dopri5" value="6" description="Dormand-Prince 5(4): error-controlled (solver.tolerance), explicit"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
@@ -88,69 +103,75 @@
     <ScalarVariable name="buoyancy.enabled" valueReference="17" description="Apply Archimedes buoyancy -rho_f*V*g (acts only together with gravity)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.tolerance" valueReference="18" description="Relative tolerance of the error-controlled integrator (a master&apos;s tighter fmi2SetupExperiment tolerance wins)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="18" description="Integration method (enumeration SolverMethod; default exponential_rosenbrock)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" min="1" max="6" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.tolerance" valueReference="19" description="Relative tolerance of the error-controlled methods (a master&apos;s tighter fmi2SetupExperiment tolerance wins)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-14" max="0.1" start="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.position.x" valueReference="19" description="Particle position, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.step" valueReference="20" description="Internal step of the fixed-step methods; 0 = one step per communication step, sub-stepped to stay stable (ignored by the error-controlled methods)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="particle.position.x" valueReference="21" description="Particle position, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.position.y" valueReference="20" description="Particle position, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.position.y" valueReference="22" description="Particle position, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.position.z" valueReference="21" description="Particle position, z component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.position.z" valueReference="23" description="Particle position, z component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.velocity.x" valueReference="22" description="Particle velocity, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.velocity.x" valueReference="24" description="Particle velocity, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.velocity.y" valueReference="23" description="Particle velocity, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.velocity.y" valueReference="25" description="Particle velocity, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.velocity.z" valueReference="24" description="Particle velocity, z component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.velocity.z" valueReference="26" description="Particle velocity, z component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.drag_force.x" valueReference="25" description="Drag force of the fluid on the particle at the current time, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.drag_force.x" valueReference="27" description="Drag force of the fluid on the particle at the current time, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.drag_force.y" valueReference="26" description="Drag force of the fluid on the particle at the current time, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.drag_force.y" valueReference="28" description="Drag force of the fluid on the particle at the current time, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.drag_force.z" valueReference="27" description="Drag force of the fluid on the particle at the current time, z component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.drag_force.z" valueReference="29" description="Drag force of the fluid on the particle at the current time, z component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle.reynolds" valueReference="28" description="Particle Reynolds number rho_f*|v - u_f|*2r/mu_f at the current time" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle.reynolds" valueReference="30" description="Particle Reynolds number rho_f*|v - u_f|*2r/mu_f at the current time" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.steps" valueReference="29" description="Internal integrator steps accepted in the last fmi2DoStep" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="solver.steps" valueReference="31" description="Internal integrator steps accepted in the last fmi2DoStep" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies="1 2 3 4 5"/>
-      <Unknown index="27" dependencies="1 2 3 4 5"/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies="1 2 3 4 5"/>
       <Unknown index="29" dependencies="1 2 3 4 5"/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="30" dependencies="1 2 3 4 5"/>
+      <Unknown index="31" dependencies="1 2 3 4 5"/>
+      <Unknown index="32" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20" dependencies="8"/>
-      <Unknown index="21" dependencies="9"/>
-      <Unknown index="22" dependencies="10"/>
-      <Unknown index="23" dependencies="11"/>
-      <Unknown index="24" dependencies="12"/>
-      <Unknown index="25" dependencies="13"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 11 12 13"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 11 12 13"/>
+      <Unknown index="22" dependencies="8"/>
+      <Unknown index="23" dependencies="9"/>
+      <Unknown index="24" dependencies="10"/>
+      <Unknown index="25" dependencies="11"/>
+      <Unknown index="26" dependencies="12"/>
+      <Unknown index="27" dependencies="13"/>
       <Unknown index="28" dependencies="1 2 3 4 5 6 11 12 13"/>
       <Unknown index="29" dependencies="1 2 3 4 5 6 11 12 13"/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 11 12 13"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 11 12 13"/>
+      <Unknown index="32" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

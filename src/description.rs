@@ -17,7 +17,8 @@ use sha2::{Digest, Sha256};
 
 use crate::MODEL_IDENTIFIER;
 use crate::model::LogCategory;
-use crate::model::variables::{BaseType, Causality, Initial, Unit, VARIABLES, Variability, Variable};
+use crate::model::variables::{BaseType, Causality, ENUMERATION_TYPE, Initial, Unit, VARIABLES, Variability, Variable};
+use crate::solver::MethodKind;
 
 /// The `<CoSimulation>` capability flags. Each one is true only where the behaviour is
 /// implemented and tested.
@@ -85,17 +86,16 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) -> io::Resul
         e = e.with_attribute(("initial", initial(i)));
     }
     e.write_inner_content(|w| {
-        let tag = match v.base {
-            BaseType::Real => "Real",
-            BaseType::Integer => "Integer",
-            BaseType::Boolean => "Boolean",
-        };
+        let tag = v.base.element();
         let mut attrs: Vec<(&str, String)> = Vec::new();
+        if v.base == BaseType::Enumeration {
+            attrs.push(("declaredType", ENUMERATION_TYPE.to_string()));
+        }
         if let Some(unit) = v.unit {
             attrs.push(("unit", unit.symbol().to_string()));
         }
         let (min, max) = v.domain.bounds();
-        let as_text = |x: f64| if v.base == BaseType::Integer { format!("{}", x as i64) } else { number(x) };
+        let as_text = |x: f64| if v.base == BaseType::Real { number(x) } else { format!("{}", x as i64) };
         if let Some(min) = min {
             attrs.push(("min", as_text(min)));
         }
@@ -168,6 +168,21 @@ fn render(guid: &str) -> io::Result<String> {
                         Ok(())
                     })?;
                 }
+                Ok(())
+            })?;
+            w.create_element("TypeDefinitions").write_inner_content(|w| {
+                w.create_element("SimpleType").with_attribute(("name", ENUMERATION_TYPE)).write_inner_content(|w| {
+                    w.create_element("Enumeration").write_inner_content(|w| {
+                        for m in MethodKind::ALL {
+                            let value = (m as u32).to_string();
+                            w.create_element("Item")
+                                .with_attributes([("name", m.name()), ("value", value.as_str()), ("description", m.description())])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    Ok(())
+                })?;
                 Ok(())
             })?;
             w.create_element("LogCategories").write_inner_content(|w| {

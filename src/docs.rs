@@ -10,11 +10,7 @@ fn kind(v: &Variable) -> String {
         Causality::Input => "input",
         Causality::Output => "output",
     };
-    let base = match v.base {
-        BaseType::Real => "Real",
-        BaseType::Integer => "Integer",
-        BaseType::Boolean => "Boolean",
-    };
+    let base = v.base.element();
     format!("{causality} ({base})")
 }
 
@@ -22,6 +18,9 @@ fn start(v: &Variable) -> String {
     match (v.base, v.start) {
         (_, None) => "calculated".to_string(),
         (BaseType::Boolean, Some(s)) => (if s != 0.0 { "true" } else { "false" }).to_string(),
+        (BaseType::Enumeration, Some(s)) => {
+            crate::solver::MethodKind::from_value(s as i64).map_or_else(|| format!("{s}"), |m| m.name().to_string())
+        }
         (_, Some(s)) => format!("{s}"),
     }
 }

@@ -56,6 +56,8 @@ fn parses_back_to_the_variable_table() {
             (ScalarVariableElement::Boolean(b), BaseType::Boolean) => {
                 assert_eq!(b.start, v.start.map(|s| s != 0.0), "{}", v.name)
             }
+            // fmi-schema 0.8 keeps no attributes of <Enumeration>; the pytest suite checks them.
+            (ScalarVariableElement::Enumeration, BaseType::Enumeration) => {}
             (other, base) => panic!("{}: element {other:?} for a {base:?}", v.name),
         }
     }

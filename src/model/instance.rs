@@ -1,7 +1,7 @@
 //! The safe instance API: everything an FMI call does, with Rust types and `Result`s.
 
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
-use crate::solver::{ExponentialRosenbrock, Method, Problem, State};
+use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 
 use std::collections::BTreeMap;
 
@@ -47,7 +47,7 @@ pub struct Instance {
     time: f64,
     stop_time: Option<f64>,
     master_tolerance: Option<f64>,
-    solver: ExponentialRosenbrock,
+    solver: Integrator,
     /// du_f/dt of the fluid velocity inputs over the next step (fmi2SetRealInputDerivatives).
     input_derivatives: Vec3,
     /// FMU states held for the master, by handle. The handle is what the master sees as its
@@ -86,7 +86,7 @@ impl Instance {
             time: 0.0,
             stop_time: None,
             master_tolerance: None,
-            solver: ExponentialRosenbrock::new(1e-9),
+            solver: Integrator::new(MethodKind::ExponentialRosenbrock, 1e-9, None),
             input_derivatives: Vec3::zeros(),
             fmu_states: BTreeMap::new(),
             last_handle: 0,
@@ -102,7 +102,7 @@ impl Instance {
         self.time = 0.0;
         self.stop_time = None;
         self.master_tolerance = None;
-        self.solver = ExponentialRosenbrock::new(self.value(Var::SolverTolerance));
+        self.solver = self.configured_integrator();
         self.input_derivatives = Vec3::zeros();
         self.load_initial_state();
     }
@@ -215,7 +215,7 @@ impl Instance {
             self.check_value(*var, self.value(*var))?;
         }
         self.load_initial_state();
-        self.solver = ExponentialRosenbrock::new(self.effective_tolerance());
+        self.solver = self.configured_integrator();
         self.time = self.start_time;
         self.state = States::STEP_COMPLETE;
         Ok(Status::Ok)
@@ -239,7 +239,7 @@ impl Instance {
             Failure::error(format!("unknown value reference {vr} (the model has 0..{})", COUNT - 1))
         })?;
         let def = var.def();
-        if def.base != base {
+        if def.base.access() != base {
             return Err(Failure::error(format!(
                 "value reference {vr} ({}) is a {:?}, not a {base:?}",
                 def.name, def.base
@@ -429,6 +429,13 @@ impl Instance {
         (-e.coefficient * w, e.reynolds)
     }
 
+    /// The method the parameters choose, fresh (no step size carried yet).
+    fn configured_integrator(&self) -> Integrator {
+        let kind = MethodKind::from_value(self.value(Var::SolverMethod) as i64).unwrap_or(MethodKind::ExponentialRosenbrock);
+        let step = self.value(Var::SolverStep);
+        Integrator::new(kind, self.effective_tolerance(), (step > 0.0).then_some(step))
+    }
+
     /// The tolerance the integrator uses: `solver.tolerance`, or the master's tighter one.
     pub fn effective_tolerance(&self) -> f64 {
         let own = self.value(Var::SolverTolerance);
@@ -463,9 +470,19 @@ impl Instance {
         }
         let problem = Problem::new(&self.particle(), &self.fluid(), &self.body_forces(), self.input_derivatives);
         let mut solver = self.solver;
-        let (next, stats) = solver
-            .advance(&problem, &self.particle_state(), h)
-            .map_err(|e| Failure::error(format!("integration from t = {t:e} s failed: {e}")))?;
+        let (next, stats) = match solver.advance(&problem, &self.particle_state(), h) {
+            Ok(done) => done,
+            Err(e @ SolveError::Unstable { .. }) => {
+                // The step cannot be made as asked; the state stays at t, where the master can
+                // read fmi2LastSuccessfulTime and decide.
+                self.state = States::STEP_FAILED;
+                self.log(Status::Discard, LogCategory::StatusDiscard, || {
+                    format!("fmi2DoStep: step from t = {t:e} s discarded: {e}")
+                });
+                return Ok(Status::Discard);
+            }
+            Err(e) => return Err(Failure::error(format!("integration from t = {t:e} s failed: {e}"))),
+        };
         self.solver = solver;
         self.set_vec3(Var::PositionX, &next.position);
         self.set_vec3(Var::VelocityX, &next.velocity);
@@ -476,12 +493,13 @@ impl Instance {
         self.time = t + h;
         self.log(Status::Ok, LogCategory::Solver, || {
             format!(
-                "t = {:e} s: {} steps accepted, {} rejected, {} drag evaluations, next step {:e} s",
+                "t = {:e} s, {}: {} steps accepted, {} rejected, {} drag evaluations, next step {:e} s",
                 self.time,
+                MethodKind::from_value(self.value(Var::SolverMethod) as i64).map_or("?", |m| m.name()),
                 stats.accepted,
                 stats.rejected,
                 stats.drag_evaluations,
-                self.solver.next_step.unwrap_or(f64::NAN)
+                self.solver.next_step().unwrap_or(f64::NAN)
             )
         });
         Ok(Status::Ok)
@@ -571,8 +589,7 @@ impl Instance {
             time: self.time,
             stop_time: self.stop_time,
             master_tolerance: self.master_tolerance,
-            solver_tolerance: self.solver.tolerance,
-            solver_next_step: self.solver.next_step,
+            solver_next_step: self.solver.next_step(),
         }
     }
 
@@ -603,8 +620,6 @@ impl Instance {
             && s.time.is_finite()
             && s.stop_time.is_none_or(f64::is_finite)
             && s.master_tolerance.is_none_or(|t| t.is_finite() && t > 0.0)
-            && s.solver_tolerance.is_finite()
-            && s.solver_tolerance > 0.0
             && s.solver_next_step.is_none_or(|h| h.is_finite() && h > 0.0)
             && s.input_derivatives.iter().all(|d| d.is_finite());
         if !times_ok {
@@ -624,8 +639,8 @@ impl Instance {
         self.time = s.time;
         self.stop_time = s.stop_time;
         self.master_tolerance = s.master_tolerance;
-        self.solver = ExponentialRosenbrock::new(s.solver_tolerance);
-        self.solver.next_step = s.solver_next_step;
+        self.solver = self.configured_integrator();
+        self.solver.set_next_step(s.solver_next_step);
         Ok(Status::Ok)
     }
 

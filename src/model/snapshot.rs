@@ -37,8 +37,6 @@ pub struct Snapshot {
     pub stop_time: Option<f64>,
     /// The master's tolerance from fmi2SetupExperiment, if given.
     pub master_tolerance: Option<f64>,
-    /// The integrator's tolerance.
-    pub solver_tolerance: f64,
     /// The integrator's next step size.
     pub solver_next_step: Option<f64>,
 }
@@ -131,7 +129,6 @@ mod tests {
             time: 0.25,
             stop_time: Some(1.0),
             master_tolerance: None,
-            solver_tolerance: 1e-9,
             solver_next_step: Some(0.003),
         }
     }

@@ -14,6 +14,32 @@ pub enum BaseType {
     Integer,
     /// `<Boolean>`.
     Boolean,
+    /// `<Enumeration declaredType="SolverMethod">`, read and written as Integer. The model has
+    /// one enumeration type, [`ENUMERATION_TYPE`], whose items are [`MethodKind::ALL`].
+    Enumeration,
+}
+
+/// The name of the model's one enumeration type.
+pub const ENUMERATION_TYPE: &str = "SolverMethod";
+
+impl BaseType {
+    /// The element name in the model description.
+    pub const fn element(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::Enumeration => "Enumeration",
+        }
+    }
+
+    /// The base type of the fmi2Get/Set functions that access it.
+    pub const fn access(self) -> BaseType {
+        match self {
+            BaseType::Enumeration => BaseType::Integer,
+            other => other,
+        }
+    }
 }
 
 /// FMI 2.0 causality.
@@ -62,13 +88,16 @@ pub enum Unit {
     PascalSecond,
     /// N
     Newton,
+    /// s
+    Second,
     /// 1 (dimensionless)
     One,
 }
 
 impl Unit {
     /// Every unit, in the order of `<UnitDefinitions>`.
-    pub const ALL: [Unit; 7] = [
+    pub const ALL: [Unit; 8] = [
+        Unit::Second,
         Unit::Metre,
         Unit::MetrePerSecond,
         Unit::MetrePerSecondSquared,
@@ -87,6 +116,7 @@ impl Unit {
             Unit::KilogramPerCubicMetre => "kg/m3",
             Unit::PascalSecond => "Pa.s",
             Unit::Newton => "N",
+            Unit::Second => "s",
             Unit::One => "1",
         }
     }
@@ -100,6 +130,7 @@ impl Unit {
             Unit::KilogramPerCubicMetre => &[("kg", 1), ("m", -3)],
             Unit::PascalSecond => &[("kg", 1), ("m", -1), ("s", -1)],
             Unit::Newton => &[("kg", 1), ("m", 1), ("s", -2)],
+            Unit::Second => &[("s", 1)],
             Unit::One => &[],
         }
     }
@@ -112,6 +143,13 @@ pub enum Domain {
     Finite,
     /// A finite number > 0.
     Positive,
+    /// A finite number ≥ 0.
+    NonNegative,
+    /// An enumeration item value, 1 to the number of items.
+    Item {
+        /// Number of items.
+        count: u32,
+    },
     /// A finite number in `[min, max]`.
     Range {
         /// Smallest accepted value.
@@ -133,6 +171,10 @@ impl Domain {
         }
         match self {
             Domain::Positive if value <= 0.0 => Some("must be > 0"),
+            Domain::NonNegative if value < 0.0 => Some("must be >= 0"),
+            Domain::Item { count } if value.fract() != 0.0 || !(1.0..=count as f64).contains(&value) => {
+                Some("is not an item of the enumeration")
+            }
             Domain::Range { min, max } if !(min..=max).contains(&value) => Some("is out of range"),
             Domain::Count if value < 0.0 => Some("must be >= 0"),
             _ => None,
@@ -142,7 +184,8 @@ impl Domain {
     /// The inclusive `(min, max)` written to the model description.
     pub fn bounds(self) -> (Option<f64>, Option<f64>) {
         match self {
-            Domain::Positive | Domain::Count => (Some(0.0), None),
+            Domain::Positive | Domain::NonNegative | Domain::Count => (Some(0.0), None),
+            Domain::Item { count } => (Some(1.0), Some(count as f64)),
             Domain::Range { min, max } => (Some(min), Some(max)),
             Domain::Finite | Domain::Flag => (None, None),
         }
@@ -237,6 +280,15 @@ impl Variable {
         v
     }
 
+    /// A fixed enumeration parameter of type [`ENUMERATION_TYPE`], with item value `start`.
+    const fn enumeration(name: &'static str, start: u32, count: u32, description: &'static str) -> Self {
+        let mut v = Self::new(name, BaseType::Enumeration, Causality::Parameter, description);
+        v.initial = Some(Initial::Exact);
+        v.start = Some(start as f64);
+        v.domain = Domain::Item { count };
+        v
+    }
+
     /// A discrete Integer output that counts something.
     const fn count(name: &'static str, description: &'static str) -> Self {
         let mut v = Self::new(name, BaseType::Integer, Causality::Output, description);
@@ -269,6 +321,7 @@ macro_rules! variables {
     };
 }
 
+use crate::solver::MethodKind;
 use Domain::{Finite, Positive};
 use Unit::*;
 
@@ -340,10 +393,17 @@ variables! {
     /// buoyancy.enabled
     BuoyancyEnabled = Variable::flag("buoyancy.enabled", false,
         "Apply Archimedes buoyancy -rho_f*V*g (acts only together with gravity)");
+    /// solver.method
+    SolverMethod = Variable::enumeration("solver.method", MethodKind::ExponentialRosenbrock as u32,
+        MethodKind::ALL.len() as u32,
+        "Integration method (enumeration SolverMethod; default exponential_rosenbrock)");
     /// solver.tolerance
     SolverTolerance = Variable::parameter("solver.tolerance", One, 1e-9,
         Domain::Range { min: 1e-14, max: 0.1 },
-        "Relative tolerance of the error-controlled integrator (a master's tighter fmi2SetupExperiment tolerance wins)");
+        "Relative tolerance of the error-controlled methods (a master's tighter fmi2SetupExperiment tolerance wins)");
+    /// solver.step
+    SolverStep = Variable::parameter("solver.step", Second, 0.0, Domain::NonNegative,
+        "Internal step of the fixed-step methods; 0 = one step per communication step, sub-stepped to stay stable (ignored by the error-controlled methods)");
     /// particle.position.x
     PositionX = Variable::output("particle.position.x", Metre, Finite,
         "Particle position, x component", &[Var::InitialPositionX]);

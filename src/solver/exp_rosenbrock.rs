@@ -29,11 +29,9 @@
 
 use crate::physics::Vec3;
 
+use super::adaptive::{self, Increment};
 use super::phi::{phi_1_to_5, phi1};
 use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
-
-/// Largest number of internal steps in one call of [`Method::advance`].
-pub const MAX_STEPS: u64 = 10_000_000;
 
 /// The error-controlled exponential Rosenbrock method exprb43.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -124,85 +122,21 @@ impl ExponentialRosenbrock {
             error_x,
         }
     }
-
-    /// A first step size: about one relaxation time of the stiffest direction, at most `h`.
-    fn initial_step(problem: &Problem, state: &State, h: f64) -> f64 {
-        let w0 = state.velocity - problem.fluid_velocity;
-        let e = problem.drag.evaluate(&w0);
-        let rate = e.rate(problem.drag.inverse_mass) * (1.0 + e.anisotropy());
-        if rate > 0.0 { h.min(1.0 / rate) } else { h }
-    }
-
-    /// Normalised error of a trial: ≤ 1 meets the tolerance.
-    ///
-    /// Velocity errors are measured against the velocity scale of the step (the largest of the
-    /// particle velocity, the slip and the terminal slip a/β), displacement errors against
-    /// that scale times h, so that position errors stay relative to the distance travelled.
-    #[inline]
-    fn normalised_error(&self, problem: &Problem, w0: &Vec3, v0: &Vec3, trial: &Trial, h: f64) -> f64 {
-        let w1 = w0 + trial.dw;
-        let beta = problem.drag.evaluate(w0).rate(problem.drag.inverse_mass);
-        let terminal = if beta > 0.0 { problem.forcing.amax() / beta } else { 0.0 };
-        let scale = w0
-            .amax()
-            .max(w1.amax())
-            .max(v0.amax())
-            .max((v0 + trial.dw).amax())
-            .max(terminal)
-            .max(f64::MIN_POSITIVE);
-        let e_v = trial.error_w.amax() / scale;
-        let e_x = trial.error_x.amax() / (scale * h);
-        e_v.max(e_x) / self.tolerance
-    }
 }
 
 impl Method for ExponentialRosenbrock {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
-        let mut stats = Stats::default();
-        let mut s = 0.0;
-        let mut current = *state;
-        let mut h = self.next_step.unwrap_or_else(|| Self::initial_step(problem, state, interval));
-        let smallest = interval * 1e-14;
-        loop {
-            let remaining = interval - s;
-            // Stretch a step that would leave a sliver, so the last step ends on the point.
-            let last = h >= remaining * (1.0 - 1e-9);
-            let step = if last { remaining } else { h };
+        adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |current, s, h| {
             let w0 = current.velocity - problem.fluid_velocity_at(s);
-            let trial = Self::trial(problem, &w0, step);
-            stats.drag_evaluations += 3;
-            let err = self.normalised_error(problem, &w0, &current.velocity, &trial, step);
-            let finite = err.is_finite()
-                && trial.dw.iter().chain(trial.dx.iter()).all(|c| c.is_finite());
-            let proposal = self.controller.next(step, if finite { err } else { f64::INFINITY });
-            if finite && self.controller.accepts(err) {
-                stats.accepted += 1;
-                let t_new = if last { interval } else { s + step };
-                current = State {
-                    position: current.position + trial.dx + problem.fluid_displacement(s, step),
-                    velocity: w0 + trial.dw + problem.fluid_velocity_at(t_new),
-                };
-                if !current.position.iter().chain(current.velocity.iter()).all(|c| c.is_finite()) {
-                    return Err(SolveError::NonFinite { time: s, state: *state });
-                }
-                s = t_new;
-                if last {
-                    // A step shortened to land on the point says little about the next one.
-                    self.next_step = Some(if step < h { proposal.max(h) } else { proposal });
-                    return Ok((current, stats));
-                }
-                h = proposal;
-            } else {
-                stats.rejected += 1;
-                h = proposal;
-                if !(h >= smallest) {
-                    return Err(SolveError::StepSizeUnderflow { time: s, step: h });
-                }
+            let t = Self::trial(problem, &w0, h);
+            Increment {
+                dx: t.dx + problem.fluid_displacement(s, h),
+                dv: t.dw + problem.fluid_acceleration * h,
+                error_x: t.error_x,
+                error_v: t.error_w,
+                evaluations: 3,
             }
-            if stats.attempts() >= MAX_STEPS {
-                return Err(SolveError::TooManySteps { time: s, limit: MAX_STEPS });
-            }
-        }
+        })
     }
 }
 

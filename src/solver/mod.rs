@@ -15,15 +15,20 @@
 //! * [`controller::StepSizeController`] and [`stats::Stats`] are separate types, shared by
 //!   the adaptive methods.
 
+pub mod adaptive;
 pub mod controller;
+pub mod dopri5;
 pub mod exp_rosenbrock;
+pub mod fixed_step;
 pub mod phi;
 pub mod stats;
 
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
 
 pub use controller::StepSizeController;
+pub use dopri5::Dopri5;
 pub use exp_rosenbrock::ExponentialRosenbrock;
+pub use fixed_step::{FixedStep, Scheme};
 pub use stats::Stats;
 
 /// Position and velocity of the particle.
@@ -78,6 +83,41 @@ impl Problem {
     pub fn slip_rate(&self, w: &Vec3) -> Vec3 {
         self.forcing - self.drag.evaluate(w).rate(self.drag.inverse_mass) * w
     }
+
+    /// Particle acceleration dv/dt at velocity `v` and local time `s`.
+    #[inline]
+    pub fn acceleration(&self, v: &Vec3, s: f64) -> Vec3 {
+        self.slip_rate(&(v - self.fluid_velocity_at(s))) + self.fluid_acceleration
+    }
+
+    /// The stiffest relaxation rate β·(1 + α) at slip `w` [1/s]: the magnitude of the drag
+    /// Jacobian's largest eigenvalue, which bounds the step of explicit methods.
+    #[inline]
+    pub fn stiffest_rate(&self, w: &Vec3) -> f64 {
+        let e = self.drag.evaluate(w);
+        e.rate(self.drag.inverse_mass) * (1.0 + e.anisotropy())
+    }
+
+    /// Size of the error estimate of a step of length `h` from `state`, relative to the
+    /// step's own scales (1 = an error as large as the scale).
+    ///
+    /// Velocity errors are measured against the velocity scale of the step (the largest of the
+    /// particle velocity before and after, the slip and the terminal slip a/β), displacement
+    /// errors against that scale times h, so that position errors stay relative to the
+    /// distance travelled.
+    pub fn error_norm(&self, state: &State, inc: &adaptive::Increment, h: f64) -> f64 {
+        let w0 = state.velocity - self.fluid_velocity;
+        let beta = self.drag.evaluate(&w0).rate(self.drag.inverse_mass);
+        let terminal = if beta > 0.0 { self.forcing.amax() / beta } else { 0.0 };
+        let scale = w0
+            .amax()
+            .max(state.velocity.amax())
+            .max((state.velocity + inc.dv).amax())
+            .max((w0 + inc.dv).amax())
+            .max(terminal)
+            .max(f64::MIN_POSITIVE);
+        (inc.error_v.amax() / scale).max(inc.error_x.amax() / (scale * h))
+    }
 }
 
 /// Why a method could not advance the state.
@@ -96,6 +136,15 @@ pub enum SolveError {
         time: f64,
         /// The step size it asked for [s].
         step: f64,
+    },
+    /// A fixed internal step longer than the explicit method's stability limit.
+    Unstable {
+        /// Local time within the step [s].
+        time: f64,
+        /// The fixed step [s].
+        step: f64,
+        /// The stability limit c/(β·(1+α)) at that time [s].
+        limit: f64,
     },
     /// More internal steps than the limit, in one communication step.
     TooManySteps {
@@ -118,6 +167,10 @@ impl std::fmt::Display for SolveError {
             SolveError::StepSizeUnderflow { time, step } => {
                 write!(f, "step size {step:e} s too small {time:e} s into the step")
             }
+            SolveError::Unstable { time, step, limit } => write!(
+                f,
+                "solver.step = {step:e} s exceeds the method's stability limit {limit:e} s (c/(beta*(1+alpha)) at the slip {time:e} s into the step); use solver.step <= {limit:e} s, or 0 to let the method sub-step"
+            ),
             SolveError::TooManySteps { time, limit } => {
                 write!(f, "more than {limit} internal steps; stopped {time:e} s into the step")
             }
@@ -135,4 +188,134 @@ pub trait Method {
     /// Advances `state` by `h` seconds under `problem`. Returns the new state and what it cost;
     /// on error `state` is untouched by construction.
     fn advance(&mut self, problem: &Problem, state: &State, h: f64) -> Result<(State, Stats), SolveError>;
+}
+
+/// The integration methods a user can choose (`solver.method`), in the order of the
+/// `SolverMethod` enumeration (item values 1, 2, …).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodKind {
+    /// exprb43, error-controlled (the default).
+    ExponentialRosenbrock = 1,
+    /// Exponential Euler with frozen drag coefficient, fixed step.
+    ExponentialEuler,
+    /// LAMMPS-like velocity Verlet, fixed step.
+    VelocityVerlet,
+    /// Explicit Euler, fixed step.
+    ExplicitEuler,
+    /// Classic RK4, fixed step.
+    Rk4,
+    /// Dormand–Prince 5(4), error-controlled.
+    Dopri5,
+}
+
+impl MethodKind {
+    /// Every method, in enumeration order.
+    pub const ALL: [MethodKind; 6] = [
+        MethodKind::ExponentialRosenbrock,
+        MethodKind::ExponentialEuler,
+        MethodKind::VelocityVerlet,
+        MethodKind::ExplicitEuler,
+        MethodKind::Rk4,
+        MethodKind::Dopri5,
+    ];
+
+    /// The enumeration item's name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            MethodKind::ExponentialRosenbrock => "exponential_rosenbrock",
+            MethodKind::ExponentialEuler => "exponential_euler",
+            MethodKind::VelocityVerlet => "velocity_verlet",
+            MethodKind::ExplicitEuler => "explicit_euler",
+            MethodKind::Rk4 => "rk4",
+            MethodKind::Dopri5 => "dopri5",
+        }
+    }
+
+    /// What the item means.
+    pub const fn description(self) -> &'static str {
+        match self {
+            MethodKind::ExponentialRosenbrock => {
+                "Exponential Rosenbrock exprb43: 4th order, error-controlled (solver.tolerance), unconditionally stable (default)"
+            }
+            MethodKind::ExponentialEuler => {
+                "Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"
+            }
+            MethodKind::VelocityVerlet => {
+                "Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h < 2/beta"
+            }
+            MethodKind::ExplicitEuler => "Explicit Euler: 1st order, fixed step, stable for h < 2/beta",
+            MethodKind::Rk4 => "Classic Runge-Kutta: 4th order, fixed step, stable for h < 2.785/beta",
+            MethodKind::Dopri5 => "Dormand-Prince 5(4): error-controlled (solver.tolerance), explicit",
+        }
+    }
+
+    /// The method with enumeration value `value`.
+    pub fn from_value(value: i64) -> Option<MethodKind> {
+        MethodKind::ALL.into_iter().find(|m| *m as i64 == value)
+    }
+
+    /// The method named `name`.
+    pub fn from_name(name: &str) -> Option<MethodKind> {
+        MethodKind::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// Whether the method controls its error (and so uses the tolerance, not the step).
+    pub const fn is_adaptive(self) -> bool {
+        matches!(self, MethodKind::ExponentialRosenbrock | MethodKind::Dopri5)
+    }
+}
+
+/// A configured method with its memory: what an instance integrates with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// exprb43.
+    ExponentialRosenbrock(ExponentialRosenbrock),
+    /// Dormand–Prince 5(4).
+    Dopri5(Dopri5),
+    /// One of the fixed-step schemes.
+    Fixed(FixedStep),
+}
+
+impl Integrator {
+    /// `kind` with relative `tolerance` (adaptive methods) or internal `step` (fixed-step
+    /// methods; `None` = one step per communication step).
+    pub fn new(kind: MethodKind, tolerance: f64, step: Option<f64>) -> Self {
+        let fixed = |scheme| Integrator::Fixed(FixedStep { scheme, step });
+        match kind {
+            MethodKind::ExponentialRosenbrock => Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(tolerance)),
+            MethodKind::Dopri5 => Integrator::Dopri5(Dopri5::new(tolerance)),
+            MethodKind::ExponentialEuler => fixed(Scheme::ExponentialEuler),
+            MethodKind::VelocityVerlet => fixed(Scheme::VelocityVerlet),
+            MethodKind::ExplicitEuler => fixed(Scheme::ExplicitEuler),
+            MethodKind::Rk4 => fixed(Scheme::Rk4),
+        }
+    }
+
+    /// The step size an adaptive method will try next.
+    pub fn next_step(&self) -> Option<f64> {
+        match self {
+            Integrator::ExponentialRosenbrock(m) => m.next_step,
+            Integrator::Dopri5(m) => m.next_step,
+            Integrator::Fixed(_) => None,
+        }
+    }
+
+    /// Restores the step size an adaptive method will try next.
+    pub fn set_next_step(&mut self, h: Option<f64>) {
+        match self {
+            Integrator::ExponentialRosenbrock(m) => m.next_step = h,
+            Integrator::Dopri5(m) => m.next_step = h,
+            Integrator::Fixed(_) => {}
+        }
+    }
+}
+
+impl Method for Integrator {
+    fn advance(&mut self, problem: &Problem, state: &State, h: f64) -> Result<(State, Stats), SolveError> {
+        match self {
+            Integrator::ExponentialRosenbrock(m) => m.advance(problem, state, h),
+            Integrator::Dopri5(m) => m.advance(problem, state, h),
+            Integrator::Fixed(m) => m.advance(problem, state, h),
+        }
+    }
 }

@@ -26,7 +26,9 @@ EXPECTED = {
     "gravity.y": ("Real", "parameter", "fixed", "m/s2", 0.0),
     "gravity.z": ("Real", "parameter", "fixed", "m/s2", -9.80665),
     "buoyancy.enabled": ("Boolean", "parameter", "fixed", None, False),
+    "solver.method": ("Enumeration", "parameter", "fixed", None, 1),
     "solver.tolerance": ("Real", "parameter", "fixed", "1", 1e-9),
+    "solver.step": ("Real", "parameter", "fixed", "s", 0.0),
     "particle.position.x": ("Real", "output", "continuous", "m", None),
     "particle.position.y": ("Real", "output", "continuous", "m", None),
     "particle.position.z": ("Real", "output", "continuous", "m", None),
@@ -39,6 +41,20 @@ EXPECTED = {
     "particle.reynolds": ("Real", "output", "continuous", "1", None),
     "solver.steps": ("Integer", "output", "discrete", None, None),
 }
+
+
+# The items of the SolverMethod enumeration (issue B), in order: values 1, 2, ...
+SOLVER_METHODS = ["exponential_rosenbrock", "exponential_euler", "velocity_verlet", "explicit_euler", "rk4", "dopri5"]
+
+
+def test_solver_method_enumeration(model_description):
+    """solver.method is declared with the SolverMethod type, whose items are the methods."""
+    types = {t.name: t for t in model_description.typeDefinitions}
+    items = types["SolverMethod"].items
+    assert [i.name for i in items] == SOLVER_METHODS
+    assert [int(i.value) for i in items] == list(range(1, len(SOLVER_METHODS) + 1))
+    method = next(v for v in model_description.modelVariables if v.name == "solver.method")
+    assert method.declaredType.name == "SolverMethod"
 
 
 def test_validate_fmu_reports_no_problems(fmu_path):

@@ -1,0 +1,90 @@
+//! Dormand–Prince 5(4) with error control: the classic explicit reference method.
+//!
+//! Written here rather than taken from the `ode_solvers` crate: its `Dopri5` owns the system
+//! and integrates a whole interval into vectors it allocates, and it cannot resume from a state
+//! with a carried step size, which is what an FMU does in every fmi2DoStep. The tableau is the
+//! standard one (Dormand & Prince 1980; Hairer, Nørsett & Wanner, Table II.5.2). The first
+//! stage of a step reuses the last stage of the accepted step before it (FSAL).
+
+use super::adaptive::{self, Increment};
+use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
+use crate::physics::Vec3;
+
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// Fifth-order weights (the last row of A: the method is FSAL).
+const B: [f64; 7] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0];
+/// Fifth- minus fourth-order weights: the error estimate.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// The error-controlled Dormand–Prince 5(4) method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dopri5 {
+    /// Relative tolerance.
+    pub tolerance: f64,
+    /// The step-size controller (embedded order 4).
+    pub controller: StepSizeController,
+    /// The step size to try next.
+    pub next_step: Option<f64>,
+}
+
+impl Dopri5 {
+    /// A fresh method with relative tolerance `tolerance`.
+    pub fn new(tolerance: f64) -> Self {
+        Self { tolerance, controller: StepSizeController::for_embedded_order(4), next_step: None }
+    }
+}
+
+impl Method for Dopri5 {
+    fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
+        // (local time, velocity, acceleration) of the last stage of the last accepted step.
+        let mut fsal: Option<(f64, Vec3, Vec3)> = None;
+        adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |y, s, h| {
+            let mut kv = [Vec3::zeros(); 7]; // dv/dt at the stages
+            let mut kx = [Vec3::zeros(); 7]; // dx/dt = v at the stages
+            let mut evaluations = 6;
+            kv[0] = match fsal {
+                Some((t, v, a)) if t == s && v == y.velocity => a,
+                _ => {
+                    evaluations += 1;
+                    problem.acceleration(&y.velocity, s)
+                }
+            };
+            kx[0] = y.velocity;
+            for i in 1..7 {
+                let mut v = y.velocity;
+                for j in 0..i {
+                    v += h * A[i][j] * kv[j];
+                }
+                kx[i] = v;
+                kv[i] = problem.acceleration(&v, s + C[i] * h);
+            }
+            let sum = |k: &[Vec3; 7], w: &[f64; 7]| k.iter().zip(w).fold(Vec3::zeros(), |acc, (k, w)| acc + *w * k);
+            let dv = h * sum(&kv, &B);
+            fsal = Some((s + h, y.velocity + dv, kv[6]));
+            Increment {
+                dx: h * sum(&kx, &B),
+                dv,
+                error_x: h * sum(&kx, &E),
+                error_v: h * sum(&kv, &E),
+                evaluations,
+            }
+        })
+    }
+}

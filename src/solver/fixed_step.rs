@@ -1,0 +1,132 @@
+//! The fixed-step methods: exponential Euler, velocity Verlet, explicit Euler and RK4.
+//!
+//! They take the internal step the user fixes (`solver.step`), or one step per communication
+//! step. The explicit ones are stable only for h·β·(1+α) below a method constant; when the step
+//! would exceed that, they either sub-step automatically to 0.9 of the limit (when the user did
+//! not fix the step) or refuse with [`SolveError::Unstable`] (when the user did), so that no
+//! NaN or infinity ever reaches the master.
+
+use super::phi::phi_1_to_5;
+use super::{Method, Problem, SolveError, State, Stats};
+use crate::physics::Vec3;
+
+/// The fixed-step methods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scheme {
+    /// Frozen drag coefficient over the step, linear part solved exactly (OpenFOAM's
+    /// "analytical" scheme): unconditionally stable, first order.
+    ExponentialEuler,
+    /// LAMMPS `fix nve/sphere` with `fix viscous/nonlinear`: half kick, drift, drag at the
+    /// half-step velocity, half kick. Second order in position, first in the drag.
+    VelocityVerlet,
+    /// Forward Euler: first order.
+    ExplicitEuler,
+    /// The classic fourth-order Runge–Kutta method.
+    Rk4,
+}
+
+impl Scheme {
+    /// The stability bound h·λ_max < c of the scheme on dv/dt = −λ·v, if it has one.
+    pub const fn stability_constant(self) -> Option<f64> {
+        match self {
+            Scheme::ExponentialEuler => None,
+            Scheme::VelocityVerlet | Scheme::ExplicitEuler => Some(2.0),
+            // The real-axis end of RK4's stability region.
+            Scheme::Rk4 => Some(2.785_293_563_405_282),
+        }
+    }
+}
+
+/// A fixed-step method with its step size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixedStep {
+    /// The scheme.
+    pub scheme: Scheme,
+    /// The internal step the user fixed [s]; `None`: one step per communication step.
+    pub step: Option<f64>,
+}
+
+/// Safety factor on the stability limit when sub-stepping automatically.
+const STABILITY_SAFETY: f64 = 0.9;
+
+impl FixedStep {
+    /// One step of `h` from `y` at local time `s`; `acc` carries the velocity-Verlet force
+    /// from the end of the previous step. Returns the new state and the drag evaluations.
+    fn step(&self, problem: &Problem, y: &State, s: f64, h: f64, acc: &mut Vec3) -> (State, u64) {
+        match self.scheme {
+            Scheme::ExponentialEuler => {
+                let w0 = y.velocity - problem.fluid_velocity_at(s);
+                let beta = problem.drag.evaluate(&w0).rate(problem.drag.inverse_mass);
+                let f0 = problem.forcing - beta * w0;
+                let p = phi_1_to_5(-beta * h);
+                let dw = h * p[0] * f0;
+                let position = y.position + h * w0 + h * h * p[1] * f0 + problem.fluid_displacement(s, h);
+                let velocity = w0 + dw + problem.fluid_velocity_at(s + h);
+                (State { position, velocity }, 1)
+            }
+            Scheme::VelocityVerlet => {
+                let half = y.velocity + 0.5 * h * *acc;
+                let position = y.position + h * half;
+                *acc = problem.acceleration(&half, s + h);
+                (State { position, velocity: half + 0.5 * h * *acc }, 1)
+            }
+            Scheme::ExplicitEuler => {
+                let a = problem.acceleration(&y.velocity, s);
+                (State { position: y.position + h * y.velocity, velocity: y.velocity + h * a }, 1)
+            }
+            Scheme::Rk4 => {
+                let f = |v: &Vec3, t: f64| problem.acceleration(v, t);
+                let (v1, a1) = (y.velocity, f(&y.velocity, s));
+                let v2 = y.velocity + 0.5 * h * a1;
+                let a2 = f(&v2, s + 0.5 * h);
+                let v3 = y.velocity + 0.5 * h * a2;
+                let a3 = f(&v3, s + 0.5 * h);
+                let v4 = y.velocity + h * a3;
+                let a4 = f(&v4, s + h);
+                let position = y.position + h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+                let velocity = y.velocity + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+                (State { position, velocity }, 4)
+            }
+        }
+    }
+}
+
+impl Method for FixedStep {
+    fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
+        let mut stats = Stats::default();
+        let mut current = *state;
+        let mut s = 0.0;
+        // Velocity Verlet starts, as a LAMMPS run does, from the force at the initial velocity.
+        let mut acc = problem.acceleration(&state.velocity, 0.0);
+        stats.drag_evaluations += (self.scheme == Scheme::VelocityVerlet) as u64;
+        while s < interval {
+            let remaining = interval - s;
+            let mut h = self.step.unwrap_or(remaining).min(remaining);
+            if let Some(c) = self.scheme.stability_constant() {
+                let rate = problem.stiffest_rate(&(current.velocity - problem.fluid_velocity_at(s)));
+                let limit = c / rate;
+                if h > limit {
+                    if let Some(step) = self.step {
+                        return Err(SolveError::Unstable { time: s, step, limit });
+                    }
+                    h = STABILITY_SAFETY * limit;
+                }
+            }
+            // Land exactly on the point rather than leave a sliver.
+            let last = h >= remaining * (1.0 - 1e-9);
+            let h = if last { remaining } else { h };
+            let (next, evaluations) = self.step(problem, &current, s, h, &mut acc);
+            stats.drag_evaluations += evaluations;
+            stats.accepted += 1;
+            if !next.position.iter().chain(next.velocity.iter()).all(|c| c.is_finite()) {
+                return Err(SolveError::NonFinite { time: s, state: current });
+            }
+            current = next;
+            s = if last { interval } else { s + h };
+            if stats.accepted >= super::adaptive::MAX_STEPS {
+                return Err(SolveError::TooManySteps { time: s, limit: super::adaptive::MAX_STEPS });
+            }
+        }
+        Ok((current, stats))
+    }
+}
