@@ -20,6 +20,8 @@ pub struct Increment {
     pub error_v: Vec3,
     /// Drag-law evaluations the trial cost.
     pub evaluations: u64,
+    /// The relaxation rate β at the start of the step, when the trial computed it anyway.
+    pub rate: Option<f64>,
 }
 
 impl Increment {

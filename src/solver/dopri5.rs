@@ -51,40 +51,73 @@ impl Dopri5 {
     }
 }
 
+impl Dopri5 {
+    /// One step of size `h` from `y` at local time `s`. `k1` is dv/dt at `y` when already
+    /// known (FSAL). Returns the increment and dv/dt at the new point.
+    fn trial(problem: &Problem, y: &State, s: f64, h: f64, k1: Option<Vec3>) -> (Increment, Vec3) {
+        let mut kv = [Vec3::zeros(); 7]; // dv/dt at the stages
+        let mut kx = [Vec3::zeros(); 7]; // dx/dt = v at the stages
+        kv[0] = k1.unwrap_or_else(|| problem.acceleration(&y.velocity, s));
+        kx[0] = y.velocity;
+        for i in 1..7 {
+            let mut v = y.velocity;
+            for j in 0..i {
+                v += h * A[i][j] * kv[j];
+            }
+            kx[i] = v;
+            kv[i] = problem.acceleration(&v, s + C[i] * h);
+        }
+        let sum = |k: &[Vec3; 7], w: &[f64; 7]| k.iter().zip(w).fold(Vec3::zeros(), |acc, (k, w)| acc + *w * k);
+        let increment = Increment {
+            dx: h * sum(&kx, &B),
+            dv: h * sum(&kv, &B),
+            error_x: h * sum(&kx, &E),
+            error_v: h * sum(&kv, &E),
+            evaluations: 6 + k1.is_none() as u64,
+            rate: None,
+        };
+        (increment, kv[6])
+    }
+}
+
 impl Method for Dopri5 {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
-        // (local time, velocity, acceleration) of the last stage of the last accepted step.
+        // (local time, velocity, acceleration) of the last stage of the last trial.
         let mut fsal: Option<(f64, Vec3, Vec3)> = None;
         adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |y, s, h| {
-            let mut kv = [Vec3::zeros(); 7]; // dv/dt at the stages
-            let mut kx = [Vec3::zeros(); 7]; // dx/dt = v at the stages
-            let mut evaluations = 6;
-            kv[0] = match fsal {
-                Some((t, v, a)) if t == s && v == y.velocity => a,
-                _ => {
-                    evaluations += 1;
-                    problem.acceleration(&y.velocity, s)
-                }
-            };
-            kx[0] = y.velocity;
-            for i in 1..7 {
-                let mut v = y.velocity;
-                for j in 0..i {
-                    v += h * A[i][j] * kv[j];
-                }
-                kx[i] = v;
-                kv[i] = problem.acceleration(&v, s + C[i] * h);
-            }
-            let sum = |k: &[Vec3; 7], w: &[f64; 7]| k.iter().zip(w).fold(Vec3::zeros(), |acc, (k, w)| acc + *w * k);
-            let dv = h * sum(&kv, &B);
-            fsal = Some((s + h, y.velocity + dv, kv[6]));
-            Increment {
-                dx: h * sum(&kx, &B),
-                dv,
-                error_x: h * sum(&kx, &E),
-                error_v: h * sum(&kv, &E),
-                evaluations,
-            }
+            let k1 = fsal.filter(|(t, v, _)| *t == s && *v == y.velocity).map(|(_, _, a)| a);
+            let (increment, k7) = Self::trial(problem, y, s, h, k1);
+            fsal = Some((s + h, y.velocity + increment.dv, k7));
+            increment
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{BodyForces, Particle};
+    use crate::solver::test_support::{air, decelerating_speed, observed_orders};
+
+    #[test]
+    fn fixed_steps_converge_with_order_five() {
+        let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let t_end = 0.2;
+        let exact = decelerating_speed(&problem, 2.0, t_end);
+        let errors: Vec<f64> = [2, 4, 8, 16]
+            .iter()
+            .map(|&n| {
+                let h = t_end / n as f64;
+                let mut y = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 0.0) };
+                for i in 0..n {
+                    let (inc, _) = Dopri5::trial(&problem, &y, i as f64 * h, h, None);
+                    y = State { position: y.position + inc.dx, velocity: y.velocity + inc.dv };
+                }
+                (y.velocity.x - exact).abs() / 2.0
+            })
+            .collect();
+        for observed in observed_orders(&errors) {
+            assert!(observed > 4.6, "observed order {observed} from {errors:?}");
+        }
     }
 }

@@ -73,6 +73,8 @@ pub(crate) struct Trial {
     pub dx: Vec3,
     pub error_w: Vec3,
     pub error_x: Vec3,
+    /// β at w_0.
+    pub rate: f64,
 }
 
 impl ExponentialRosenbrock {
@@ -120,6 +122,7 @@ impl ExponentialRosenbrock {
             dx: h * w0 + h * h * (lin.apply(pa[1], pc[1], &f0) + lin.apply(pa[3], pc[3], &n3)) + error_x,
             error_w,
             error_x,
+            rate: beta,
         }
     }
 }
@@ -135,6 +138,7 @@ impl Method for ExponentialRosenbrock {
                 error_x: t.error_x,
                 error_v: t.error_w,
                 evaluations: 3,
+                rate: Some(t.rate),
             }
         })
     }
@@ -143,23 +147,8 @@ impl Method for ExponentialRosenbrock {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::{BodyForces, Fluid, Particle};
-
-    fn air() -> Fluid {
-        Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 }
-    }
-
-    /// Closed-form slip speed of a particle decelerating in still fluid with drag alone.
-    ///
-    /// dw/dt = −c·w·(1 + b·w^p) integrates to y(t) = y0·e^(−c·p·t) with y = w^p/(1 + b·w^p).
-    fn decelerating_speed(problem: &Problem, w0: f64, t: f64) -> f64 {
-        let p = crate::physics::drag::SN_EXPONENT;
-        let c = problem.drag.stokes_rate();
-        let b = crate::physics::drag::SN_COEFFICIENT * problem.drag.reynolds_per_speed.powf(p);
-        let y0 = w0.powf(p) / (1.0 + b * w0.powf(p));
-        let y = y0 * (-c * p * t).exp();
-        (y / (1.0 - b * y)).powf(1.0 / p)
-    }
+    use crate::physics::{BodyForces, Particle};
+    use crate::solver::test_support::{air, decelerating_speed};
 
     fn sand(radius: f64) -> Particle {
         Particle { radius, density: 2650.0 }

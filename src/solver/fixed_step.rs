@@ -130,3 +130,59 @@ impl Method for FixedStep {
         Ok((current, stats))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{BodyForces, Particle};
+    use crate::solver::test_support::{air, decelerating_speed, observed_orders};
+
+    /// Velocity error of `scheme` at fixed step `h` on the closed-form deceleration.
+    fn error(scheme: Scheme, h: f64) -> f64 {
+        let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let mut method = FixedStep { scheme, step: Some(h) };
+        let start = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 0.0) };
+        let t_end = 0.064;
+        let (end, _) = method.advance(&problem, &start, t_end).unwrap();
+        (end.velocity.x - decelerating_speed(&problem, 2.0, t_end)).abs() / 2.0
+    }
+
+    #[test]
+    fn each_scheme_converges_with_its_claimed_order() {
+        // (scheme, claimed order). Velocity Verlet with the drag evaluated at the half-step
+        // velocity is first order in the drag, as LAMMPS's nve/sphere + viscous/nonlinear is.
+        for (scheme, order) in [
+            (Scheme::ExplicitEuler, 1.0),
+            (Scheme::ExponentialEuler, 1.0),
+            (Scheme::VelocityVerlet, 1.0),
+            (Scheme::Rk4, 4.0),
+        ] {
+            let errors: Vec<f64> = (0..4).map(|k| error(scheme, 4e-3 / 2f64.powi(k))).collect();
+            for observed in observed_orders(&errors) {
+                assert!((observed - order).abs() < 0.25, "{scheme:?}: observed order {observed} from {errors:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_fixed_step_beyond_the_stability_limit_is_refused_and_an_automatic_one_sub_steps() {
+        // A 1 µm grain: τ ≈ 8 ms, so a 0.1 s step is far past 2τ.
+        let particle = Particle { radius: 1e-6, density: 2650.0 };
+        let problem = Problem::new(&particle, &air(), &BodyForces::NONE, Vec3::zeros());
+        let start = State { position: Vec3::zeros(), velocity: Vec3::new(0.1, 0.0, 0.0) };
+        for scheme in [Scheme::ExplicitEuler, Scheme::VelocityVerlet, Scheme::Rk4] {
+            let mut fixed = FixedStep { scheme, step: Some(0.1) };
+            match fixed.advance(&problem, &start, 0.1) {
+                Err(SolveError::Unstable { limit, .. }) => {
+                    let tau = particle.stokes_time(air().viscosity);
+                    assert!(limit < 0.1 && limit > 1.9 * tau, "{scheme:?}: limit {limit}");
+                }
+                other => panic!("{scheme:?}: {other:?}"),
+            }
+            let mut auto = FixedStep { scheme, step: None };
+            let (end, stats) = auto.advance(&problem, &start, 0.1).unwrap();
+            assert!(stats.accepted > 1 && end.velocity.iter().all(|c| c.is_finite()), "{scheme:?}");
+            assert!(end.velocity.x.abs() < start.velocity.x, "{scheme:?} did not decay");
+        }
+    }
+}

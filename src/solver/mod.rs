@@ -25,6 +25,35 @@ pub mod stats;
 
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
 
+#[cfg(test)]
+pub(crate) mod test_support {
+    //! Closed forms the solver tests compare against.
+    use super::Problem;
+    use crate::physics::{Fluid, Vec3};
+
+    /// Still air at room conditions.
+    pub fn air() -> Fluid {
+        Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 }
+    }
+
+    /// Closed-form slip speed of a particle decelerating in still fluid with drag alone.
+    ///
+    /// dw/dt = −c·w·(1 + b·w^p) integrates to y(t) = y0·e^(−c·p·t) with y = w^p/(1 + b·w^p).
+    pub fn decelerating_speed(problem: &Problem, w0: f64, t: f64) -> f64 {
+        let p = crate::physics::drag::SN_EXPONENT;
+        let c = problem.drag.stokes_rate();
+        let b = crate::physics::drag::SN_COEFFICIENT * problem.drag.reynolds_per_speed.powf(p);
+        let y0 = w0.powf(p) / (1.0 + b * w0.powf(p));
+        let y = y0 * (-c * p * t).exp();
+        (y / (1.0 - b * y)).powf(1.0 / p)
+    }
+
+    /// Observed orders of convergence from errors at steps h, h/2, h/4, …
+    pub fn observed_orders(errors: &[f64]) -> Vec<f64> {
+        errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect()
+    }
+}
+
 pub use controller::StepSizeController;
 pub use dopri5::Dopri5;
 pub use exp_rosenbrock::ExponentialRosenbrock;
@@ -107,7 +136,7 @@ impl Problem {
     /// distance travelled.
     pub fn error_norm(&self, state: &State, inc: &adaptive::Increment, h: f64) -> f64 {
         let w0 = state.velocity - self.fluid_velocity;
-        let beta = self.drag.evaluate(&w0).rate(self.drag.inverse_mass);
+        let beta = inc.rate.unwrap_or_else(|| self.drag.evaluate(&w0).rate(self.drag.inverse_mass));
         let terminal = if beta > 0.0 { self.forcing.amax() / beta } else { 0.0 };
         let scale = w0
             .amax()
