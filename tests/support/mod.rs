@@ -83,6 +83,31 @@ impl Fmu {
         v
     }
 
+    /// Sets the integer-valued `var` (Integer or Enumeration).
+    pub fn set_int(&self, var: Var, value: i32) -> fmi2Status {
+        unsafe { fmi2SetInteger(self.c, &(var as u32), 1, &value) }
+    }
+
+    /// Sets `reals` and `flags`, then initializes at t = 0 (no stop time).
+    pub fn start(&self, reals: &[(Var, f64)], flags: &[(Var, bool)]) {
+        for &(var, value) in reals {
+            assert_eq!(self.set(var, value), OK, "{var:?} = {value}");
+        }
+        for &(var, value) in flags {
+            assert_eq!(self.set_flag(var, value), OK, "{var:?} = {value}");
+        }
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
+            assert_eq!(fmi2ExitInitializationMode(self.c), OK);
+        }
+    }
+
+    /// Velocity of the particle now.
+    pub fn velocity(&self) -> [f64; 3] {
+        [self.get(Var::VelocityX), self.get(Var::VelocityY), self.get(Var::VelocityZ)]
+    }
+
     /// A sand grain thrown sideways into a crossflow, with gravity and buoyancy.
     pub fn initialise(&self) {
         assert_eq!(self.set(Var::ParticleRadius, 80e-6), OK);
