@@ -2,6 +2,7 @@
 //!
 //! ```text
 //! cargo bench --bench work_precision -- <reference dir> <output csv> [--quick]
+//!     [--scenes=a,b] [--methods=x,y]
 //! ```
 //!
 //! For every scene, method and tolerance (adaptive methods) or internal step (fixed-step
@@ -115,6 +116,10 @@ fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
     let quick = args.iter().any(|a| a == "--quick");
+    let only = |flag: &str| -> Option<Vec<String>> {
+        args.iter().find_map(|a| a.strip_prefix(flag)).map(|list| list.split(',').map(str::to_string).collect())
+    };
+    let (only_scenes, only_methods) = (only("--scenes="), only("--methods="));
     let paths: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
     let [reference_dir, out] = paths[..] else {
         eprintln!("usage: cargo bench --bench work_precision -- <reference dir> <output csv> [--quick]");
@@ -127,6 +132,9 @@ fn main() {
     let min_seconds = if quick { 0.005 } else { 0.03 };
     let mut csv = String::from("scene,method,parameter_kind,parameter,error,seconds_per_step,internal_steps_per_step,status\n");
     for scene in &scenes {
+        if only_scenes.as_ref().is_some_and(|s| !s.contains(&scene.name)) {
+            continue;
+        }
         let path = Path::new(reference_dir).join(format!("{}.csv", scene.name));
         if !path.exists() {
             eprintln!("skipping {}: no reference {}", scene.name, path.display());
@@ -136,6 +144,9 @@ fn main() {
         let n_steps = (reference.len() - 1) as f64;
         assert_eq!(n_steps, (scene.duration / scene.comm_step).round(), "{}: reference does not cover the duration", scene.name);
         for kind in MethodKind::ALL {
+            if only_methods.as_ref().is_some_and(|m| !m.iter().any(|n| n == kind.name())) {
+                continue;
+            }
             let sweep: Vec<f64> = if kind.is_adaptive() {
                 let decades = if quick { 3..=12 } else { 3..=13 };
                 decades.step_by(if quick { 3 } else { 1 }).map(|d| 10f64.powi(-d)).collect()

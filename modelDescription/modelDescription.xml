@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{d27bf24c-478d-2f34-ca46-df01952a29e7}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{cac1b2e1-e381-e834-eae0-3a91b0939b38}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -30,12 +30,13 @@
   <TypeDefinitions>
     <SimpleType name="SolverMethod">
       <Enumeration>
-        <Item name="exponential_rosenbrock" value="1" description="Exponential Rosenbrock exprb43: 4th order, error-controlled (solver.tolerance), unconditionally stable (default)"/>
+        <Item name="exponential_rosenbrock" value="1" description="Exponential Rosenbrock exprb54s4: order 5 (stiff order 4), error-controlled (solver.tolerance), unconditionally stable (default)"/>
         <Item name="exponential_euler" value="2" description="Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"/>
         <Item name="velocity_verlet" value="3" description="Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h &lt; 2/beta"/>
         <Item name="explicit_euler" value="4" description="Explicit Euler: 1st order, fixed step, stable for h &lt; 2/beta"/>
         <Item name="rk4" value="5" description="Classic Runge-Kutta: 4th order, fixed step, stable for h &lt; 2.785/beta"/>
         <Item name="dopri5" value="6" description="Dormand-Prince 5(4): error-controlled (solver.tolerance), explicit"/>
+        <Item name="exponential_rosenbrock_43" value="7" description="Exponential Rosenbrock exprb43: order 4, error-controlled (solver.tolerance), unconditionally stable"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -104,7 +105,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="18" description="Integration method (enumeration SolverMethod; default exponential_rosenbrock)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" min="1" max="6" start="1"/>
+      <Enumeration declaredType="SolverMethod" min="1" max="7" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="19" description="Relative tolerance of the error-controlled methods (a master&apos;s tighter fmi2SetupExperiment tolerance wins)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-14" max="0.1" start="1e-9"/>

@@ -77,12 +77,18 @@ is true as well. The fluid inputs are held constant over each communication step
 <p>Invalid values (r, &rho;<sub>p</sub>, &rho;<sub>f</sub> or &mu;<sub>f</sub> &le; 0, any NaN or infinity) are refused with
 fmi2Error and a log message naming the variable and the value.</p>
 <h2>Solver</h2>
-<p>The exponential Rosenbrock method exprb43 (Hochbruck, Ostermann &amp; Schweitzer 2009): fourth order, with a
-third-order embedded error estimate and step-size control to the relative tolerance <code>solver.tolerance</code>
-(default 1e-9; a tighter tolerance from fmi2SetupExperiment wins). It uses the exact drag Jacobian, solves the
-linear part exactly and is therefore stable for any communication step, including steps of 10<sup>9</sup>
-particle relaxation times. Each communication step ends exactly on the communication point;
-<code>solver.steps</code> reports the internal steps it took.</p>
+<p><code>solver.method</code> chooses the integrator (items of the enumeration <code>SolverMethod</code>):</p>
+<ul>
+{methods}</ul>
+<p>The default, the exponential Rosenbrock method exprb54s4 (Luan &amp; Ostermann 2014), is of order 5 (stiff
+order 4), with an embedded fourth-order error estimate and step-size control to the relative tolerance
+<code>solver.tolerance</code> (default 1e-9; a tighter tolerance from fmi2SetupExperiment wins). It uses the exact
+drag Jacobian, solves the linear part exactly and is therefore stable for any communication step, including
+steps of 10<sup>9</sup> particle relaxation times. The fixed-step methods take <code>solver.step</code> (0: one
+step per communication step); an explicit one whose step would exceed its stability limit sub-steps
+automatically when <code>solver.step</code> is 0, and returns fmi2Discard with the limit in the log when the
+user fixed the step. Each communication step ends exactly on the communication point; <code>solver.steps</code>
+reports the internal steps it took.</p>
 <h2>Variables</h2>
 <table>
 <tr><th>name</th><th>value reference</th><th>kind</th><th>unit</th><th>start</th><th>description</th></tr>
@@ -91,6 +97,10 @@ particle relaxation times. Each communication step ends exactly on the communica
 </html>
 "#,
         guid = guid(),
+        methods = crate::solver::MethodKind::ALL
+            .iter()
+            .map(|m| format!("<li><code>{}</code> ({}): {}</li>\n", m.name(), *m as u32, escape(m.description())))
+            .collect::<String>(),
         version = env!("CARGO_PKG_VERSION"),
     )
 }

@@ -33,9 +33,20 @@ use super::adaptive::{self, Increment};
 use super::phi::{phi_1_to_5, phi1};
 use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
 
-/// The error-controlled exponential Rosenbrock method exprb43.
+/// Which exponential Rosenbrock scheme.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RosenbrockScheme {
+    /// exprb43: 3 stages, order 4, embedded order 3.
+    Exprb43,
+    /// exprb54s4: 4 stages, classical order 5 (stiff order 4), embedded order 4.
+    Exprb54s4,
+}
+
+/// An error-controlled exponential Rosenbrock method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ExponentialRosenbrock {
+    /// The scheme.
+    pub scheme: RosenbrockScheme,
     /// Relative tolerance of the local error (per step, in velocity and in displacement).
     pub tolerance: f64,
     /// The step-size controller.
@@ -79,13 +90,88 @@ pub(crate) struct Trial {
 
 impl ExponentialRosenbrock {
     /// A fresh method with relative tolerance `tolerance`.
-    pub fn new(tolerance: f64) -> Self {
-        Self { tolerance, controller: StepSizeController::for_embedded_order(3), next_step: None }
+    pub fn new(scheme: RosenbrockScheme, tolerance: f64) -> Self {
+        let embedded = match scheme {
+            RosenbrockScheme::Exprb43 => 3,
+            RosenbrockScheme::Exprb54s4 => 4,
+        };
+        Self { scheme, tolerance, controller: StepSizeController::for_embedded_order(embedded), next_step: None }
     }
 
     /// One exprb43 step of size `h` from slip velocity `w0` (three drag evaluations).
     #[inline]
     pub(crate) fn trial(problem: &Problem, w0: &Vec3, h: f64) -> Trial {
+        let at = Linearised::new(problem, w0);
+        let (pa, pc) = at.phis(h);
+        let f0 = at.f0;
+        let u2 = w0 + 0.5 * h * at.lin.apply(phi1(0.5 * at.z_along(h)), phi1(0.5 * at.z_across(h)), &f0);
+        let d2 = at.remainder(problem, &u2);
+        let phi1_f0 = at.lin.apply(pa[0], pc[0], &f0);
+        let u3 = w0 + h * (phi1_f0 + at.lin.apply(pa[0], pc[0], &d2));
+        let d3 = at.remainder(problem, &u3);
+
+        let n3 = 16.0 * d2 - 2.0 * d3;
+        let n4 = -48.0 * d2 + 12.0 * d3;
+        let error_w = h * at.lin.apply(pa[3], pc[3], &n4);
+        let error_x = h * h * at.lin.apply(pa[4], pc[4], &n4);
+        Trial {
+            dw: h * (phi1_f0 + at.lin.apply(pa[2], pc[2], &n3)) + error_w,
+            dx: h * w0 + h * h * (at.lin.apply(pa[1], pc[1], &f0) + at.lin.apply(pa[3], pc[3], &n3)) + error_x,
+            error_w,
+            error_x,
+            rate: at.lin.beta,
+        }
+    }
+
+    /// One exprb54s4 step (Luan & Ostermann 2014; four drag evaluations): classical order 5,
+    /// stiff order 4, with the embedded fourth-order solution as the error estimate.
+    ///
+    /// Stages at c = 1/4, 1/2, 9/10; the stage weights 4 = 2·c3³/c2² and 729/125 = 2·c4³/c3²
+    /// make each stage's ψ3 condition vanish.
+    #[inline]
+    pub(crate) fn trial54(problem: &Problem, w0: &Vec3, h: f64) -> Trial {
+        let at = Linearised::new(problem, w0);
+        let f0 = at.f0;
+        let lin = &at.lin;
+        let stage = |c: f64| at.phis(c * h);
+        let (a1, b1) = stage(0.25);
+        let u2 = w0 + 0.25 * h * lin.apply(a1[0], b1[0], &f0);
+        let d2 = at.remainder(problem, &u2);
+        let (a2, b2) = stage(0.5);
+        let u3 = w0 + h * (0.5 * lin.apply(a2[0], b2[0], &f0) + 4.0 * lin.apply(a2[2], b2[2], &d2));
+        let d3 = at.remainder(problem, &u3);
+        let (a3, b3) = stage(0.9);
+        let u4 = w0 + h * (0.9 * lin.apply(a3[0], b3[0], &f0) + (729.0 / 125.0) * lin.apply(a3[2], b3[2], &d3));
+        let d4 = at.remainder(problem, &u4);
+        let (pa, pc) = at.phis(h);
+
+        // Fifth-order weights of φ3 and φ4, and (fifth − fourth) for the error.
+        let m3 = 18.0 * d3 - (250.0 / 81.0) * d4;
+        let m4 = -60.0 * d3 + (500.0 / 27.0) * d4;
+        let e3 = -64.0 * d2 + 26.0 * d3 - (250.0 / 81.0) * d4;
+        let e4 = 60.0 * d2 - (195.0 / 8.0) * d3 + (625.0 / 216.0) * d4;
+        let ap = |k: usize, v: &Vec3| lin.apply(pa[k], pc[k], v);
+        Trial {
+            dw: h * (ap(0, &f0) + ap(2, &m3) + ap(3, &m4)),
+            dx: h * w0 + h * h * (ap(1, &f0) + ap(3, &m3) + ap(4, &m4)),
+            error_w: h * (ap(2, &e3) + ap(3, &e4)),
+            error_x: h * h * (ap(3, &e3) + ap(4, &e4)),
+            rate: lin.beta,
+        }
+    }
+}
+
+/// The slip equation linearised at w_0: what every exponential Rosenbrock stage uses.
+struct Linearised {
+    lin: Linearisation,
+    /// f(w_0).
+    f0: Vec3,
+    w0: Vec3,
+}
+
+impl Linearised {
+    #[inline]
+    fn new(problem: &Problem, w0: &Vec3) -> Self {
         let drag = &problem.drag;
         let e0 = drag.evaluate(w0);
         let beta = e0.rate(drag.inverse_mass);
@@ -94,36 +180,27 @@ impl ExponentialRosenbrock {
             alpha: e0.anisotropy(),
             direction: if e0.speed > 0.0 { w0 / e0.speed } else { Vec3::zeros() },
         };
-        let f = |w: &Vec3| problem.forcing - drag.evaluate(w).rate(drag.inverse_mass) * w;
-        let f0 = problem.forcing - beta * w0;
-        // D(U) = g(U) − g(w0) = f(U) − f(w0) − J·(U − w0)
-        let remainder = |u: &Vec3| {
-            let du = u - w0;
-            f(u) - f0 - lin.jacobian_times(&du)
-        };
+        Linearised { lin, f0: problem.forcing - beta * w0, w0: *w0 }
+    }
 
-        let z_along = -beta * (1.0 + lin.alpha) * h;
-        let z_across = -beta * h;
-        let pa = phi_1_to_5(z_along);
-        let pc = phi_1_to_5(z_across);
+    fn z_along(&self, h: f64) -> f64 {
+        -self.lin.beta * (1.0 + self.lin.alpha) * h
+    }
 
-        let u2 = w0 + 0.5 * h * lin.apply(phi1(0.5 * z_along), phi1(0.5 * z_across), &f0);
-        let d2 = remainder(&u2);
-        let phi1_f0 = lin.apply(pa[0], pc[0], &f0);
-        let u3 = w0 + h * (phi1_f0 + lin.apply(pa[0], pc[0], &d2));
-        let d3 = remainder(&u3);
+    fn z_across(&self, h: f64) -> f64 {
+        -self.lin.beta * h
+    }
 
-        let n3 = 16.0 * d2 - 2.0 * d3;
-        let n4 = -48.0 * d2 + 12.0 * d3;
-        let error_w = h * lin.apply(pa[3], pc[3], &n4);
-        let error_x = h * h * lin.apply(pa[4], pc[4], &n4);
-        Trial {
-            dw: h * (phi1_f0 + lin.apply(pa[2], pc[2], &n3)) + error_w,
-            dx: h * w0 + h * h * (lin.apply(pa[1], pc[1], &f0) + lin.apply(pa[3], pc[3], &n3)) + error_x,
-            error_w,
-            error_x,
-            rate: beta,
-        }
+    /// φ_1..φ_5 of hJ on the two eigenspaces (along, across the slip).
+    #[inline]
+    fn phis(&self, h: f64) -> ([f64; 5], [f64; 5]) {
+        (phi_1_to_5(self.z_along(h)), phi_1_to_5(self.z_across(h)))
+    }
+
+    /// D(U) = g(U) − g(w0) = f(U) − f(w0) − J·(U − w0), the nonlinear remainder.
+    #[inline]
+    fn remainder(&self, problem: &Problem, u: &Vec3) -> Vec3 {
+        problem.slip_rate(u) - self.f0 - self.lin.jacobian_times(&(u - self.w0))
     }
 }
 
@@ -131,13 +208,16 @@ impl Method for ExponentialRosenbrock {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
         adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |current, s, h| {
             let w0 = current.velocity - problem.fluid_velocity_at(s);
-            let t = Self::trial(problem, &w0, h);
+            let (t, evaluations) = match self.scheme {
+                RosenbrockScheme::Exprb43 => (Self::trial(problem, &w0, h), 3),
+                RosenbrockScheme::Exprb54s4 => (Self::trial54(problem, &w0, h), 4),
+            };
             Increment {
                 dx: t.dx + problem.fluid_displacement(s, h),
                 dv: t.dw + problem.fluid_acceleration * h,
                 error_x: t.error_x,
                 error_v: t.error_w,
-                evaluations: 3,
+                evaluations,
                 rate: Some(t.rate),
             }
         })
@@ -176,10 +256,31 @@ mod tests {
     }
 
     #[test]
+    fn exprb54s4_fixed_steps_converge_with_order_five() {
+        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let (w0, t_end) = (2.0, 0.2);
+        let exact = decelerating_speed(&problem, w0, t_end);
+        let errors: Vec<f64> = [2, 4, 8, 16]
+            .iter()
+            .map(|&n| {
+                let h = t_end / n as f64;
+                let mut w = Vec3::new(w0, 0.0, 0.0);
+                for _ in 0..n {
+                    w += ExponentialRosenbrock::trial54(&problem, &w, h).dw;
+                }
+                (w.x - exact).abs() / exact
+            })
+            .collect();
+        for observed in crate::solver::test_support::observed_orders(&errors) {
+            assert!(observed > 4.6, "observed order {observed} from {errors:?}");
+        }
+    }
+
+    #[test]
     fn adaptive_steps_meet_the_tolerance_on_the_closed_form() {
         let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
         for &tol in &[1e-6, 1e-9, 1e-11] {
-            let mut method = ExponentialRosenbrock::new(tol);
+            let mut method = ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, tol);
             let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(0.0, 3.0, 0.0) };
             let mut t = 0.0;
             for _ in 0..20 {
@@ -201,7 +302,7 @@ mod tests {
         let problem = Problem::new(&particle, &fluid, &body, Vec3::zeros());
         let tau = particle.stokes_time(fluid.viscosity);
         let h = 1e9 * tau;
-        let mut method = ExponentialRosenbrock::new(1e-9);
+        let mut method = ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, 1e-9);
         let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(1.0, 0.0, 0.0) };
         for _ in 0..5 {
             state = method.advance(&problem, &state, h).unwrap().0;
@@ -223,7 +324,7 @@ mod tests {
     #[test]
     fn rest_in_still_fluid_stays_exactly_at_rest() {
         let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
-        let mut method = ExponentialRosenbrock::new(1e-9);
+        let mut method = ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, 1e-9);
         let start = State { position: Vec3::new(1.0, 2.0, 3.0), velocity: Vec3::zeros() };
         let mut state = start;
         for _ in 0..1000 {

@@ -56,7 +56,7 @@ pub(crate) mod test_support {
 
 pub use controller::StepSizeController;
 pub use dopri5::Dopri5;
-pub use exp_rosenbrock::ExponentialRosenbrock;
+pub use exp_rosenbrock::{ExponentialRosenbrock, RosenbrockScheme};
 pub use fixed_step::{FixedStep, Scheme};
 pub use stats::Stats;
 
@@ -223,7 +223,7 @@ pub trait Method {
 /// `SolverMethod` enumeration (item values 1, 2, …).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MethodKind {
-    /// exprb43, error-controlled (the default).
+    /// exprb54s4, error-controlled (the default).
     ExponentialRosenbrock = 1,
     /// Exponential Euler with frozen drag coefficient, fixed step.
     ExponentialEuler,
@@ -235,17 +235,20 @@ pub enum MethodKind {
     Rk4,
     /// Dormand–Prince 5(4), error-controlled.
     Dopri5,
+    /// exprb43 (4th order, 3 stages), error-controlled.
+    ExponentialRosenbrock43,
 }
 
 impl MethodKind {
     /// Every method, in enumeration order.
-    pub const ALL: [MethodKind; 6] = [
+    pub const ALL: [MethodKind; 7] = [
         MethodKind::ExponentialRosenbrock,
         MethodKind::ExponentialEuler,
         MethodKind::VelocityVerlet,
         MethodKind::ExplicitEuler,
         MethodKind::Rk4,
         MethodKind::Dopri5,
+        MethodKind::ExponentialRosenbrock43,
     ];
 
     /// The enumeration item's name.
@@ -257,6 +260,7 @@ impl MethodKind {
             MethodKind::ExplicitEuler => "explicit_euler",
             MethodKind::Rk4 => "rk4",
             MethodKind::Dopri5 => "dopri5",
+            MethodKind::ExponentialRosenbrock43 => "exponential_rosenbrock_43",
         }
     }
 
@@ -264,7 +268,10 @@ impl MethodKind {
     pub const fn description(self) -> &'static str {
         match self {
             MethodKind::ExponentialRosenbrock => {
-                "Exponential Rosenbrock exprb43: 4th order, error-controlled (solver.tolerance), unconditionally stable (default)"
+                "Exponential Rosenbrock exprb54s4: order 5 (stiff order 4), error-controlled (solver.tolerance), unconditionally stable (default)"
+            }
+            MethodKind::ExponentialRosenbrock43 => {
+                "Exponential Rosenbrock exprb43: order 4, error-controlled (solver.tolerance), unconditionally stable"
             }
             MethodKind::ExponentialEuler => {
                 "Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"
@@ -290,14 +297,14 @@ impl MethodKind {
 
     /// Whether the method controls its error (and so uses the tolerance, not the step).
     pub const fn is_adaptive(self) -> bool {
-        matches!(self, MethodKind::ExponentialRosenbrock | MethodKind::Dopri5)
+        matches!(self, MethodKind::ExponentialRosenbrock | MethodKind::ExponentialRosenbrock43 | MethodKind::Dopri5)
     }
 }
 
 /// A configured method with its memory: what an instance integrates with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
-    /// exprb43.
+    /// exprb54s4 or exprb43.
     ExponentialRosenbrock(ExponentialRosenbrock),
     /// Dormand–Prince 5(4).
     Dopri5(Dopri5),
@@ -311,7 +318,12 @@ impl Integrator {
     pub fn new(kind: MethodKind, tolerance: f64, step: Option<f64>) -> Self {
         let fixed = |scheme| Integrator::Fixed(FixedStep { scheme, step });
         match kind {
-            MethodKind::ExponentialRosenbrock => Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(tolerance)),
+            MethodKind::ExponentialRosenbrock => {
+                Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(RosenbrockScheme::Exprb54s4, tolerance))
+            }
+            MethodKind::ExponentialRosenbrock43 => {
+                Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, tolerance))
+            }
             MethodKind::Dopri5 => Integrator::Dopri5(Dopri5::new(tolerance)),
             MethodKind::ExponentialEuler => fixed(Scheme::ExponentialEuler),
             MethodKind::VelocityVerlet => fixed(Scheme::VelocityVerlet),

@@ -43,8 +43,17 @@ EXPECTED = {
 }
 
 
-# The items of the SolverMethod enumeration (issue B), in order: values 1, 2, ...
-SOLVER_METHODS = ["exponential_rosenbrock", "exponential_euler", "velocity_verlet", "explicit_euler", "rk4", "dopri5"]
+# The items of the SolverMethod enumeration, in order (values 1, 2, ...): issue B's six, default
+# first, and exprb43 as a seventh for the work-precision study.
+SOLVER_METHODS = [
+    "exponential_rosenbrock",
+    "exponential_euler",
+    "velocity_verlet",
+    "explicit_euler",
+    "rk4",
+    "dopri5",
+    "exponential_rosenbrock_43",
+]
 
 
 def test_solver_method_enumeration(model_description):
