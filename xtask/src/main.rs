@@ -33,7 +33,14 @@ fn target_dir() -> PathBuf {
 fn build_library(plain: bool) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.current_dir(root());
+    // Run from the target directory, not the workspace: `zig env` reports its library
+    // directory relative to the working directory when that is an ancestor of it (a `.venv`
+    // inside the checkout), and cargo-zigbuild hands that relative path to bindgen, which runs
+    // elsewhere and then cannot find `stddef.h`.
+    let target = target_dir();
+    fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
+    cmd.current_dir(&target);
+    let manifest = root().join("Cargo.toml");
     let so = if plain {
         cmd.args(["build", "--release", "--package", "particle-drag-fmu", "--lib"]);
         target_dir().join("release/libparticle_drag_fmu.so")
@@ -41,6 +48,7 @@ fn build_library(plain: bool) -> Result<PathBuf, String> {
         cmd.args(["zigbuild", "--release", "--package", "particle-drag-fmu", "--lib", "--target", PORTABLE_TARGET]);
         target_dir().join("x86_64-unknown-linux-gnu/release/libparticle_drag_fmu.so")
     };
+    cmd.arg("--manifest-path").arg(&manifest).env("CARGO_TARGET_DIR", &target);
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(if plain {
