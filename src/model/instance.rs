@@ -505,22 +505,33 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// The Real variable `vr` of `causality`, whose derivative of `order` is asked for; only
+    /// first derivatives exist (canInterpolateInputs, maxOutputDerivativeOrder = 1).
+    fn first_derivative_of(&self, vr: u32, order: i32, causality: Causality) -> CallResult<Var> {
+        let var = self.variable(vr, BaseType::Real)?;
+        let name = var.def().name;
+        if var.def().causality != causality {
+            let what = match causality {
+                Causality::Input => "an input",
+                Causality::Output => "an output",
+                Causality::Parameter => "a parameter",
+            };
+            return Err(Failure::error(format!("{name} is not {what}")));
+        }
+        if order != 1 {
+            return Err(Failure::error(format!("derivative order {order} of {name}: only first derivatives are supported")));
+        }
+        Ok(var)
+    }
+
     /// fmi2SetRealInputDerivatives: first derivatives of the fluid velocity inputs, applied
     /// over the next step(s) until the input is set again. Derivatives of the fluid density and
     /// viscosity can only be zero: those inputs are held constant over a step.
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
         let mut updates = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let var = self.variable(vr, BaseType::Real)?;
+            let var = self.first_derivative_of(vr, order, Causality::Input)?;
             let name = var.def().name;
-            if var.def().causality != Causality::Input {
-                return Err(Failure::error(format!("{name} is not an input")));
-            }
-            if order != 1 {
-                return Err(Failure::error(format!(
-                    "derivative order {order} of {name}: only first derivatives are supported"
-                )));
-            }
             if !value.is_finite() {
                 return Err(Failure::error(format!("d({name})/dt = {value} must be finite")));
             }
@@ -556,16 +567,7 @@ impl Instance {
         // d(−k(|w|)·w)/dt = −k·(ẇ + α·(ŵ·ẇ)·ŵ).
         let force_rate = -e.coefficient * (w_rate + e.anisotropy() * speed_rate * direction);
         for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-            let var = self.variable(vr, BaseType::Real)?;
-            let name = var.def().name;
-            if var.def().causality != Causality::Output {
-                return Err(Failure::error(format!("{name} is not an output")));
-            }
-            if order != 1 {
-                return Err(Failure::error(format!(
-                    "derivative order {order} of {name}: maxOutputDerivativeOrder is 1"
-                )));
-            }
+            let var = self.first_derivative_of(vr, order, Causality::Output)?;
             let i = var as usize;
             let component = |first: Var| i - first as usize;
             *slot = match var {
