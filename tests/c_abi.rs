@@ -755,6 +755,9 @@ fn instantiate_and_free_100000_times() {
                 ok(fmi2EnterInitializationMode(c), "enter");
                 ok(fmi2ExitInitializationMode(c), "exit");
                 ok(fmi2DoStep(c, 0.0, 0.01, 1), "step");
+                // An FMU state the master never frees belongs to the instance and goes with it.
+                let mut state: fmi2FMUstate = std::ptr::null_mut();
+                ok(fmi2GetFMUstate(c, &mut state), "get state");
             }
         }
         unsafe { fmi2FreeInstance(c) };
