@@ -21,7 +21,7 @@ Steps (all outputs under ``target/bench/``):
    with the same restarts and the same error measure as the Rust rows.
 4. ``work_precision.csv``: all rows plus ``speedup_vs_lammps`` (cost of velocity_verlet at the
    same error divided by the row's cost).
-5. ``work_precision.png`` (and ``docs/work_precision.png``): one log-log panel per scene.
+5. ``work_precision.png`` (and, on a full run, ``docs/work_precision.png``): one log-log panel per scene.
 6. ``summary.md``: cheapest method per scene and error level, and the exponential-Rosenbrock
    goals.
 
@@ -929,13 +929,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     write_rows(COMBINED_CSV, rows, COMBINED_FIELDS)
 
     plot(rows, scenes, metric, PLOT_PATH)
-    DOCS_PLOT_PATH.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(PLOT_PATH, DOCS_PLOT_PATH)
+    written = [COMBINED_CSV, PLOT_PATH, SUMMARY_PATH]
+    if not args.quick:
+        # Only a full run replaces the plot the README shows.
+        DOCS_PLOT_PATH.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(PLOT_PATH, DOCS_PLOT_PATH)
+        written.append(DOCS_PLOT_PATH)
 
     text = summary(rows, curves, scenes, notes)
     SUMMARY_PATH.write_text(text)
     print("\n" + text)
-    for path in (COMBINED_CSV, PLOT_PATH, DOCS_PLOT_PATH, SUMMARY_PATH):
+    for path in written:
         print(f"wrote {path.relative_to(REPO)}")
     print(f"total {time.perf_counter() - wall:.1f} s")
     return 0
