@@ -1,8 +1,11 @@
 //! Dormand–Prince 5(4) with error control: the classic explicit reference method.
 //!
-//! Written here rather than taken from the `ode_solvers` crate: its `Dopri5` owns the system
-//! and integrates a whole interval into vectors it allocates, and it cannot resume from a state
-//! with a carried step size, which is what an FMU does in every fmi2DoStep. The tableau is the
+//! Written here rather than taken from the `ode_solvers` crate (0.6): its `Dopri5` takes the
+//! system by value, integrates a whole interval per call and pushes every output point into
+//! vectors it allocates, so each fmi2DoStep would rebuild it (`from_param`, 16 arguments) and
+//! allocate; and its error norm is a scalar rtol/atol mix on the raw state, not the
+//! velocity- and displacement-scaled norm all adaptive methods here share, so the two adaptive
+//! families would not be compared on equal terms in the work–precision study. The tableau is the
 //! standard one (Dormand & Prince 1980; Hairer, Nørsett & Wanner, Table II.5.2). The first
 //! stage of a step reuses the last stage of the accepted step before it (FSAL).
 
