@@ -155,23 +155,30 @@ fn a_million_tiny_steps_keep_the_equilibrium_and_the_clock() {
 }
 
 #[test]
-fn a_fluid_velocity_that_reverses_every_step_stays_bounded_and_symmetric() {
-    let case = Case::sand_in_air(20e-6);
+fn a_fluid_velocity_that_reverses_every_step_matches_the_reference() {
+    let case = Case::sand_in_air(20e-6); // τ ≈ 13 ms, comparable to the 10 ms reversal period
     let fmu = Fmu::new("hard-reverse");
-    fmu.start(&case_reals(&case), &[]);
+    let mut reals = case_reals(&case);
+    reals.push((Var::InitialVelocityZ, 0.3));
+    fmu.start(&reals, &[]);
     let (u, h) = (2.0, 0.01);
-    let mut extreme = 0.0_f64;
-    for i in 0..200 {
-        assert_eq!(fmu.set(Var::FluidVelocityX, if i % 2 == 0 { u } else { -u }), OK);
+    let mut segments = Vec::new();
+    for i in 0..100 {
+        let ux = if i % 2 == 0 { u } else { -u };
+        assert_eq!(fmu.set(Var::FluidVelocityX, ux), OK);
         assert_eq!(fmu.step(i as f64 * h, h), OK);
-        let v = fmu.velocity();
-        assert!(finite(v));
-        extreme = extreme.max(v[0].abs());
+        assert!(finite(fmu.velocity()));
+        segments.push(([ux, 0.0, 0.0], h));
     }
-    // The particle never outruns the fluid, and after an even number of half-periods it is back
-    // near its start: the forcing is odd, the response bounded by the fluid speed.
-    assert!(extreme <= u, "{extreme}");
-    assert!(fmu.get(Var::PositionX).abs() < u * h, "{}", fmu.get(Var::PositionX));
+    let (x, v) = common::reference_trajectory(&case, [0.0; 3], [0.0; 3], [0.0, 0.0, 0.3], &segments, 2000);
+    let got_v = fmu.velocity();
+    let got_x = [fmu.get(Var::PositionX), fmu.get(Var::PositionY), fmu.get(Var::PositionZ)];
+    for j in 0..3 {
+        assert!((got_v[j] - v[j]).abs() <= 1e-8 * u, "v[{j}]: {} vs {}", got_v[j], v[j]);
+        assert!((got_x[j] - x[j]).abs() <= 1e-8 * u * h * 100.0, "x[{j}]: {} vs {}", got_x[j], x[j]);
+    }
+    // The particle never outruns the fluid.
+    assert!(got_v[0].abs() < u);
 }
 
 #[test]
