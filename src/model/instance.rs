@@ -452,6 +452,8 @@ impl Instance {
             return Err(Failure::error(format!("communicationStepSize = {h:e} must be a finite number > 0")));
         }
         let slack = TIME_TOLERANCE * self.time.abs().max(h);
+        // Written so that a NaN communication point fails the test too.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !((t - self.time).abs() <= slack) {
             return Err(Failure::error(format!(
                 "currentCommunicationPoint = {t:e} s is not the FMU's current time {:e} s",

@@ -74,6 +74,8 @@ pub fn integrate(
             }
         } else {
             stats.rejected += 1;
+            // Written so that a NaN proposal fails the test too.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(proposal >= smallest) {
                 return Err(SolveError::StepSizeUnderflow { time: s, step: proposal });
             }

@@ -215,6 +215,41 @@ pub fn rel(a: f64, b: f64) -> f64 {
     if b == 0.0 { (a - b).abs() } else { ((a - b) / b).abs() }
 }
 
+/// Position and velocity after co-simulation `segments` of (fluid velocity, duration), each
+/// held constant like a master's inputs, from (`x0`, `v0`) under body acceleration `g_eff`:
+/// classic RK4 with `substeps` steps per segment on m·dv/dt = F(v − u) + m·g_eff. Choose
+/// `substeps` so that each is well below the relaxation time.
+pub fn reference_trajectory(
+    case: &Case,
+    g_eff: [f64; 3],
+    x0: [f64; 3],
+    v0: [f64; 3],
+    segments: &[([f64; 3], f64)],
+    substeps: usize,
+) -> ([f64; 3], [f64; 3]) {
+    let m = case.mass();
+    let accel = |v: [f64; 3], u: [f64; 3]| add(scale(1.0 / m, case.drag_force(sub(v, u))), g_eff);
+    let (mut x, mut v) = (x0, v0);
+    for &(u, duration) in segments {
+        let h = duration / substeps as f64;
+        for _ in 0..substeps {
+            let (k1v, k1x) = (accel(v, u), v);
+            let v2 = add(v, scale(h / 2.0, k1v));
+            let (k2v, k2x) = (accel(v2, u), v2);
+            let v3 = add(v, scale(h / 2.0, k2v));
+            let (k3v, k3x) = (accel(v3, u), v3);
+            let v4 = add(v, scale(h, k3v));
+            let (k4v, k4x) = (accel(v4, u), v4);
+            let mean = |a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]| {
+                scale(1.0 / 6.0, add(add(a, scale(2.0, b)), add(scale(2.0, c), d)))
+            };
+            x = add(x, scale(h, mean(k1x, k2x, k3x, k4x)));
+            v = add(v, scale(h, mean(k1v, k2v, k3v, k4v)));
+        }
+    }
+    (x, v)
+}
+
 #[cfg(test)]
 mod self_checks {
     use super::*;
@@ -251,37 +286,3 @@ mod self_checks {
     }
 }
 
-/// Position and velocity after co-simulation `segments` of (fluid velocity, duration), each
-/// held constant like a master's inputs, from (`x0`, `v0`) under body acceleration `g_eff`:
-/// classic RK4 with `substeps` steps per segment on m·dv/dt = F(v − u) + m·g_eff. Choose
-/// `substeps` so that each is well below the relaxation time.
-pub fn reference_trajectory(
-    case: &Case,
-    g_eff: [f64; 3],
-    x0: [f64; 3],
-    v0: [f64; 3],
-    segments: &[([f64; 3], f64)],
-    substeps: usize,
-) -> ([f64; 3], [f64; 3]) {
-    let m = case.mass();
-    let accel = |v: [f64; 3], u: [f64; 3]| add(scale(1.0 / m, case.drag_force(sub(v, u))), g_eff);
-    let (mut x, mut v) = (x0, v0);
-    for &(u, duration) in segments {
-        let h = duration / substeps as f64;
-        for _ in 0..substeps {
-            let (k1v, k1x) = (accel(v, u), v);
-            let v2 = add(v, scale(h / 2.0, k1v));
-            let (k2v, k2x) = (accel(v2, u), v2);
-            let v3 = add(v, scale(h / 2.0, k2v));
-            let (k3v, k3x) = (accel(v3, u), v3);
-            let v4 = add(v, scale(h, k3v));
-            let (k4v, k4x) = (accel(v4, u), v4);
-            let mean = |a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]| {
-                scale(1.0 / 6.0, add(add(a, scale(2.0, b)), add(scale(2.0, c), d)))
-            };
-            x = add(x, scale(h, mean(k1x, k2x, k3x, k4x)));
-            v = add(v, scale(h, mean(k1v, k2v, k3v, k4v)));
-        }
-    }
-    (x, v)
-}
