@@ -1,9 +1,8 @@
-//! The default method: exponential Rosenbrock `exprb43` with embedded error control.
+//! The exponential Rosenbrock methods: exprb54s4 (the default) and exprb43, error-controlled.
 //!
-//! Hochbruck, Ostermann & Schweitzer, "Exponential Rosenbrock-type methods",
-//! SIAM J. Numer. Anal. 47 (2009) 786–803: a fourth-order method with a third-order embedded
-//! solution, built on the exact Jacobian J of the slip equation at the start of each step.
-//! With g(w) = f(w) − J·w and D_i = g(U_i) − g(w_0):
+//! Both are built on the exact Jacobian J of the slip equation at the start of each step. With
+//! g(w) = f(w) − J·w and D_i = g(U_i) − g(w_0), exprb43 (Hochbruck, Ostermann & Schweitzer,
+//! SIAM J. Numer. Anal. 47 (2009) 786–803; order 4, embedded order 3) is
 //!
 //! ```text
 //! U_2 = w_0 + (h/2)·φ1(hJ/2)·f(w_0)
@@ -11,15 +10,17 @@
 //! w_1 = w_0 + h·φ1(hJ)·f(w_0) + h·φ3(hJ)·(16·D_2 − 2·D_3) + h·φ4(hJ)·(−48·D_2 + 12·D_3)
 //! ```
 //!
-//! and the embedded third-order solution drops the φ4 term, which is therefore the error
-//! estimate. Why this method:
+//! whose embedded third-order solution drops the φ4 term, which is therefore the error
+//! estimate. exprb54s4 (Luan & Ostermann, J. Comput. Appl. Math. 255 (2014) 417–431) has a
+//! fourth stage, classical order 5 and stiff order 4, with an embedded fourth-order solution;
+//! see [`ExponentialRosenbrock::trial54`]. Why these methods:
 //!
-//! * Exponential: the linear part is solved exactly, so it is stable for any h/τ (the
+//! * Exponential: the linear part is solved exactly, so they are stable for any h/τ (the
 //!   communication step may be 10⁹ relaxation times) and exact in the Stokes regime.
 //! * The Jacobian is cheap and exact here. For −k(|w|)·w/m it is J = −β·(I + α·ŵŵᵀ): two
 //!   eigenvalues, −β(1+α) along the slip and −β across it. Every φ-function of hJ is then two
 //!   scalar φ-functions and a projection, with no matrix exponential.
-//! * Fourth order with local extrapolation, so tight tolerances (1e-9 and below) cost few
+//! * High order with local extrapolation, so tight tolerances (1e-9 and below) cost few
 //!   steps; the step doubling of Rosenbrock–Euler with Richardson extrapolation costs three
 //!   steps per attempt and overestimates the error by orders of magnitude.
 //!
