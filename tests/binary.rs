@@ -118,3 +118,17 @@ fn links_only_the_c_runtime() {
     }
     std::fs::remove_file(lib).ok();
 }
+
+#[test]
+fn packaged_documentation_describes_every_variable_and_method() {
+    let mut zip = archive();
+    let mut html = String::new();
+    zip.by_name("documentation/index.html").unwrap().read_to_string(&mut html).unwrap();
+    for v in particle_drag_fmu::model::VARIABLES {
+        assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} missing", v.name);
+    }
+    for m in particle_drag_fmu::solver::MethodKind::ALL {
+        assert!(html.contains(&format!("<code>{}</code>", m.name())), "{} missing", m.name());
+    }
+    assert!(html.contains(particle_drag_fmu::description::guid()));
+}

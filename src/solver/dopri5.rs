@@ -104,10 +104,11 @@ mod tests {
 
     #[test]
     fn fixed_steps_converge_with_order_five() {
-        let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
-        let t_end = 0.2;
+        // A 20 µm grain (τ ≈ 13 ms) over 0.1 s: steps from τ/2 down to τ/16, in the asymptotic range.
+        let problem = Problem::new(&Particle { radius: 20e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let t_end = 0.1;
         let exact = decelerating_speed(&problem, 2.0, t_end);
-        let errors: Vec<f64> = [2, 4, 8, 16]
+        let errors: Vec<f64> = [16, 32, 64, 128]
             .iter()
             .map(|&n| {
                 let h = t_end / n as f64;
@@ -119,8 +120,9 @@ mod tests {
                 (y.velocity.x - exact).abs() / 2.0
             })
             .collect();
+        // The observed orders fall towards 5 from above (6.6, 5.8, 5.4 here): at least fifth order.
         for observed in observed_orders(&errors) {
-            assert!(observed > 4.6, "observed order {observed} from {errors:?}");
+            assert!(observed > 4.7, "observed order {observed} from {errors:?}");
         }
     }
 }
