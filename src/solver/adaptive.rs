@@ -55,6 +55,7 @@ pub fn integrate(
         // Stretch a step that would leave a sliver, so the last step ends on the point.
         let last = h >= remaining * (1.0 - 1e-9);
         let step = if last { remaining } else { h };
+        current = problem.without_negligible_slip(&current, s);
         let inc = trial(&current, s, step);
         stats.drag_evaluations += inc.evaluations;
         let err = if inc.is_finite() {

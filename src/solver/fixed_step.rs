@@ -100,6 +100,7 @@ impl Method for FixedStep {
         let mut acc = problem.acceleration(&state.velocity, 0.0);
         stats.drag_evaluations += (self.scheme == Scheme::VelocityVerlet) as u64;
         while s < interval {
+            current = problem.without_negligible_slip(&current, s);
             let remaining = interval - s;
             let mut h = self.step.unwrap_or(remaining).min(remaining);
             if let Some(c) = self.scheme.stability_constant() {

@@ -60,6 +60,10 @@ pub use exp_rosenbrock::{ExponentialRosenbrock, RosenbrockScheme};
 pub use fixed_step::{FixedStep, Scheme};
 pub use stats::Stats;
 
+/// Relative size below which a slip component is dropped; see
+/// [`Problem::without_negligible_slip`].
+pub const NEGLIGIBLE_SLIP: f64 = 1e-100;
+
 /// Position and velocity of the particle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
@@ -111,6 +115,29 @@ impl Problem {
     #[inline]
     pub fn slip_rate(&self, w: &Vec3) -> Vec3 {
         self.forcing - self.drag.evaluate(w).rate(self.drag.inverse_mass) * w
+    }
+
+    /// `state` with every slip component below [`NEGLIGIBLE_SLIP`] of the largest set to zero
+    /// (the velocity component then equals the fluid's), at local time `s`.
+    ///
+    /// Why: a particle settling at its terminal velocity keeps slip components that decay like
+    /// e^(−t/τ); their squares and products reach the subnormal range within minutes of
+    /// simulated time, and subnormal arithmetic is many times slower on x86 (measured: one
+    /// exprb54s4 step 3× slower after 200 s at terminal velocity). A component 1e-100 of the
+    /// largest is far below what f64 resolves in the slip vector, so zeroing it changes nothing
+    /// a tolerance can see; a slip that is tiny in every component (a subnormal slip) is kept.
+    #[inline]
+    pub fn without_negligible_slip(&self, state: &State, s: f64) -> State {
+        let u = self.fluid_velocity_at(s);
+        let w = state.velocity - u;
+        let threshold = w.amax() * NEGLIGIBLE_SLIP;
+        let mut velocity = state.velocity;
+        for i in 0..3 {
+            if w[i] != 0.0 && w[i].abs() < threshold {
+                velocity[i] = u[i];
+            }
+        }
+        State { position: state.position, velocity }
     }
 
     /// Particle acceleration dv/dt at velocity `v` and local time `s`.
@@ -358,5 +385,29 @@ impl Method for Integrator {
             Integrator::Dopri5(m) => m.advance(problem, state, h),
             Integrator::Fixed(m) => m.advance(problem, state, h),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::test_support::air;
+    use super::*;
+
+    #[test]
+    fn negligible_slip_components_are_dropped_but_a_uniformly_tiny_slip_is_kept() {
+        let mut fluid = air();
+        fluid.velocity = Vec3::new(1.0, 2.0, 3.0);
+        let problem = Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &fluid, &BodyForces::NONE, Vec3::zeros());
+        let state = |w: Vec3| State { position: Vec3::zeros(), velocity: fluid.velocity + w };
+        // 1e-120 of the largest component: dropped (the velocity component becomes the fluid's).
+        let settled = problem.without_negligible_slip(&state(Vec3::new(0.5, 0.5e-120, -0.25)), 0.0);
+        assert_eq!(settled.velocity, Vec3::new(1.5, 2.0, 2.75));
+        // 1e-80 of the largest: kept bit for bit.
+        let kept = state(Vec3::new(0.5, 0.5e-80, 0.0));
+        assert_eq!(problem.without_negligible_slip(&kept, 0.0), kept);
+        // Every component tiny, even subnormal: nothing is dropped.
+        let tiny = State { position: Vec3::zeros(), velocity: Vec3::new(1e-320, 3e-321, 0.0) };
+        let at_rest = Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        assert_eq!(at_rest.without_negligible_slip(&tiny, 0.0), tiny);
     }
 }
