@@ -112,7 +112,7 @@ impl Instance {
         self.state
     }
 
-    /// The FMU's current time [s].
+    /// The FMU's current time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }

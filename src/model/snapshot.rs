@@ -27,13 +27,13 @@ pub struct Snapshot {
     pub state: u8,
     /// Every variable's value, by value reference.
     pub values: Vec<f64>,
-    /// Time derivatives of the fluid velocity inputs [m/s²].
+    /// Time derivatives of the fluid velocity inputs \[m/s²\].
     pub input_derivatives: [f64; 3],
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_time: f64,
-    /// Current time [s].
+    /// Current time \[s\].
     pub time: f64,
-    /// Stop time [s], if defined.
+    /// Stop time \[s\], if defined.
     pub stop_time: Option<f64>,
     /// The master's tolerance from fmi2SetupExperiment, if given.
     pub master_tolerance: Option<f64>,

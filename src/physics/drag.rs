@@ -25,24 +25,24 @@ pub const SN_EXPONENT: f64 = 0.687;
 /// one per communication step (the fluid properties are inputs and may change between steps).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DragModel {
-    /// Stokes drag coefficient 6π·μf·r [kg/s].
+    /// Stokes drag coefficient 6π·μf·r \[kg/s\].
     pub stokes_coefficient: f64,
-    /// Re per unit slip speed, 2r·ρf/μf [s/m].
+    /// Re per unit slip speed, 2r·ρf/μf \[s/m\].
     pub reynolds_per_speed: f64,
-    /// 1/m_eff [1/kg]: the mass that the drag force accelerates.
+    /// 1/m_eff \[1/kg\]: the mass that the drag force accelerates.
     pub inverse_mass: f64,
 }
 
 /// The drag law evaluated at one relative velocity.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DragEvaluation {
-    /// Slip speed |w| [m/s].
+    /// Slip speed |w| \[m/s\].
     pub speed: f64,
-    /// Particle Reynolds number Re [1].
+    /// Particle Reynolds number Re \[1\].
     pub reynolds: f64,
-    /// Schiller–Naumann correction q = 0.15·Re^0.687 [1].
+    /// Schiller–Naumann correction q = 0.15·Re^0.687 \[1\].
     pub correction: f64,
-    /// k = 6π·μf·r·(1 + q) [kg/s]; the force is −k·w.
+    /// k = 6π·μf·r·(1 + q) \[kg/s\]; the force is −k·w.
     pub coefficient: f64,
 }
 
@@ -70,20 +70,20 @@ impl DragModel {
         }
     }
 
-    /// Drag force on the particle, −k(|w|)·w [N].
+    /// Drag force on the particle, −k(|w|)·w \[N\].
     #[inline]
     pub fn force(&self, w: &Vec3) -> Vec3 {
         -self.evaluate(w).coefficient * w
     }
 
-    /// Stokes relaxation rate 1/τ = 6π·μf·r/m [1/s].
+    /// Stokes relaxation rate 1/τ = 6π·μf·r/m \[1/s\].
     pub fn stokes_rate(&self) -> f64 {
         self.stokes_coefficient * self.inverse_mass
     }
 }
 
 impl DragEvaluation {
-    /// Relaxation rate β = k/m [1/s] for a drag model with inverse mass `inverse_mass`.
+    /// Relaxation rate β = k/m \[1/s\] for a drag model with inverse mass `inverse_mass`.
     #[inline]
     pub fn rate(&self, inverse_mass: f64) -> f64 {
         self.coefficient * inverse_mass

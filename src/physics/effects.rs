@@ -5,7 +5,7 @@ use super::{Fluid, Particle, Vec3};
 /// The body forces acting on the particle besides drag.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BodyForces {
-    /// Gravitational acceleration g [m/s²] when gravity is on, `None` when off.
+    /// Gravitational acceleration g \[m/s²\] when gravity is on, `None` when off.
     pub gravity: Option<Vec3>,
     /// Archimedes buoyancy −ρf·V·g. It acts only together with gravity.
     pub buoyancy: bool,
@@ -15,7 +15,7 @@ impl BodyForces {
     /// Drag only, as the LAMMPS fix applies: no gravity, no buoyancy.
     pub const NONE: BodyForces = BodyForces { gravity: None, buoyancy: false };
 
-    /// Acceleration of the particle from these forces alone [m/s²].
+    /// Acceleration of the particle from these forces alone \[m/s²\].
     ///
     /// Gravity gives g; with buoyancy the net weight m·g − ρf·V·g gives g·(1 − ρf/ρp).
     pub fn acceleration(&self, particle: &Particle, fluid: &Fluid) -> Vec3 {

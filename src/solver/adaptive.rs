@@ -10,13 +10,13 @@ pub const MAX_STEPS: u64 = 10_000_000;
 /// What one trial step proposes, in the particle's own coordinates.
 #[derive(Clone, Copy, Debug)]
 pub struct Increment {
-    /// Change of position over the step [m].
+    /// Change of position over the step \[m\].
     pub dx: Vec3,
-    /// Change of velocity over the step [m/s].
+    /// Change of velocity over the step \[m/s\].
     pub dv: Vec3,
-    /// Estimated error of `dx` [m].
+    /// Estimated error of `dx` \[m\].
     pub error_x: Vec3,
-    /// Estimated error of `dv` [m/s].
+    /// Estimated error of `dv` \[m/s\].
     pub error_v: Vec3,
     /// Drag-law evaluations the trial cost.
     pub evaluations: u64,

@@ -13,7 +13,7 @@
 //! whose embedded third-order solution drops the φ4 term, which is therefore the error
 //! estimate. exprb54s4 (Luan & Ostermann, J. Comput. Appl. Math. 255 (2014) 417–431) has a
 //! fourth stage, classical order 5 and stiff order 4, with an embedded fourth-order solution;
-//! see [`ExponentialRosenbrock::trial54`]. Why these methods:
+//! see `ExponentialRosenbrock::trial54`. Why these methods:
 //!
 //! * Exponential: the linear part is solved exactly, so they are stable for any h/τ (the
 //!   communication step may be 10⁹ relaxation times) and exact in the Stokes regime.

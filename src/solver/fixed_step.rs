@@ -42,7 +42,7 @@ impl Scheme {
 pub struct FixedStep {
     /// The scheme.
     pub scheme: Scheme,
-    /// The internal step the user fixed [s]; `None`: one step per communication step.
+    /// The internal step the user fixed \[s\]; `None`: one step per communication step.
     pub step: Option<f64>,
 }
 

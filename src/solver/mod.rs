@@ -67,9 +67,9 @@ pub const NEGLIGIBLE_SLIP: f64 = 1e-100;
 /// Position and velocity of the particle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
-    /// Position x [m].
+    /// Position x \[m\].
     pub position: Vec3,
-    /// Velocity v [m/s].
+    /// Velocity v \[m/s\].
     pub velocity: Vec3,
 }
 
@@ -78,11 +78,11 @@ pub struct State {
 pub struct Problem {
     /// The drag law of this particle in this fluid.
     pub drag: DragModel,
-    /// Constant part of the slip acceleration, a = a_body − u̇ [m/s²].
+    /// Constant part of the slip acceleration, a = a_body − u̇ \[m/s²\].
     pub forcing: Vec3,
-    /// Fluid velocity at the start of the step, u_0 [m/s].
+    /// Fluid velocity at the start of the step, u_0 \[m/s\].
     pub fluid_velocity: Vec3,
-    /// Rate of change of the fluid velocity over the step, u̇ [m/s²] (zero unless the master
+    /// Rate of change of the fluid velocity over the step, u̇ \[m/s²\] (zero unless the master
     /// supplies input derivatives).
     pub fluid_acceleration: Vec3,
 }
@@ -146,7 +146,7 @@ impl Problem {
         self.slip_rate(&(v - self.fluid_velocity_at(s))) + self.fluid_acceleration
     }
 
-    /// The stiffest relaxation rate β·(1 + α) at slip `w` [1/s]: the magnitude of the drag
+    /// The stiffest relaxation rate β·(1 + α) at slip `w` \[1/s\]: the magnitude of the drag
     /// Jacobian's largest eigenvalue, which bounds the step of explicit methods.
     #[inline]
     pub fn stiffest_rate(&self, w: &Vec3) -> f64 {
@@ -181,30 +181,30 @@ impl Problem {
 pub enum SolveError {
     /// The state became NaN or infinite at local time `time`.
     NonFinite {
-        /// Local time within the step [s].
+        /// Local time within the step \[s\].
         time: f64,
         /// The last finite state.
         state: State,
     },
     /// The controller asked for a step below the smallest it may take.
     StepSizeUnderflow {
-        /// Local time within the step [s].
+        /// Local time within the step \[s\].
         time: f64,
-        /// The step size it asked for [s].
+        /// The step size it asked for \[s\].
         step: f64,
     },
     /// A fixed internal step longer than the explicit method's stability limit.
     Unstable {
-        /// Local time within the step [s].
+        /// Local time within the step \[s\].
         time: f64,
-        /// The fixed step [s].
+        /// The fixed step \[s\].
         step: f64,
-        /// The stability limit c/(β·(1+α)) at that time [s].
+        /// The stability limit c/(β·(1+α)) at that time \[s\].
         limit: f64,
     },
     /// More internal steps than the limit, in one communication step.
     TooManySteps {
-        /// Local time reached [s].
+        /// Local time reached \[s\].
         time: f64,
         /// The limit.
         limit: u64,
