@@ -11,6 +11,12 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 /// square in `[0, 1]`, so the result is correct to a few ulps over the whole `f64` range,
 /// subnormals included.
 pub fn safe_norm(v: &Vec3) -> f64 {
+    // Fast path: when the plain sum of squares is well inside the normal range, no square can
+    // have overflowed, and any square that underflowed is below 1e-18 of the sum.
+    let sum = v.x * v.x + v.y * v.y + v.z * v.z;
+    if sum > 1e-290 && sum < 1e290 {
+        return sum.sqrt();
+    }
     let scale = v.x.abs().max(v.y.abs()).max(v.z.abs());
     if scale == 0.0 {
         return 0.0;

@@ -34,9 +34,18 @@ pub fn phi1(z: f64) -> f64 {
 /// [φ_1(z), …, φ_5(z)].
 #[inline]
 pub fn phi_1_to_5(z: f64) -> [f64; 5] {
-    if z.abs() < SERIES_LIMIT {
+    let a = z.abs();
+    if a < SERIES_LIMIT {
+        // Fewer terms for smaller |z|: the first neglected term stays below 1e-17 of φ_5.
+        let terms = if a < 0.0625 {
+            8
+        } else if a < 0.25 {
+            11
+        } else {
+            SERIES_TERMS
+        };
         let mut p5 = 0.0;
-        for c in PHI5_SERIES.iter().rev() {
+        for c in PHI5_SERIES[..terms].iter().rev() {
             p5 = p5 * z + c;
         }
         let p4 = INV_FACTORIAL[4] + z * p5;
@@ -74,7 +83,10 @@ mod tests {
 
     #[test]
     fn agrees_with_the_plain_series_on_both_sides_of_the_switch() {
-        for &z in &[0.0, -1e-12, 1e-8, -0.3, 0.7, -0.999_999, -1.0, -1.000_001, 1.3, -2.5, -4.0] {
+        for &z in &[
+            0.0, -1e-12, 1e-8, -0.05, 0.0624, -0.0625, 0.2, -0.2499, -0.25, -0.3, 0.7, -0.999_999, -1.0, -1.000_001,
+            1.3, -2.5, -4.0,
+        ] {
             let got = phi_1_to_5(z);
             for k in 1..=5 {
                 let want = series(k, z);
