@@ -260,13 +260,16 @@ impl Instance {
             self.load_initial_state();
         }
         let vars = vrs.iter().map(|&vr| self.variable(vr, base)).collect::<CallResult<Vec<_>>>()?;
-        let drag = self.drag_outputs();
+        // The drag force and Reynolds number depend on the inputs as they are now, so they are
+        // computed here, once per call, and only when asked for.
+        let mut drag = None;
         for (slot, var) in out.iter_mut().zip(vars) {
+            let mut drag_output = || *drag.get_or_insert_with(|| self.drag_outputs());
             let value = match var {
-                Var::DragForceX => drag.0.x,
-                Var::DragForceY => drag.0.y,
-                Var::DragForceZ => drag.0.z,
-                Var::Reynolds => drag.1,
+                Var::DragForceX => drag_output().0.x,
+                Var::DragForceY => drag_output().0.y,
+                Var::DragForceZ => drag_output().0.z,
+                Var::Reynolds => drag_output().1,
                 _ => self.value(var),
             };
             if !value.is_finite() {
