@@ -112,11 +112,6 @@ impl Instance {
         self.state
     }
 
-    /// The FMU's current time \[s\].
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// Whether messages of `category` are delivered.
     pub fn logs(&self, category: LogCategory) -> bool {
         self.logging[category as usize]
