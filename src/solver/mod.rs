@@ -295,7 +295,7 @@ impl MethodKind {
     pub const fn description(self) -> &'static str {
         match self {
             MethodKind::ExponentialRosenbrock => {
-                "Exponential Rosenbrock exprb54s4: order 5 (stiff order 4), error-controlled (solver.tolerance), unconditionally stable (default)"
+                "Exponential Rosenbrock, error-controlled (solver.tolerance), unconditionally stable (default): exprb54s4 (order 5, stiff order 4) below tolerance 1e-7, exprb43 (order 4) from 1e-7 up"
             }
             MethodKind::ExponentialRosenbrock43 => {
                 "Exponential Rosenbrock exprb43: order 4, error-controlled (solver.tolerance), unconditionally stable"
@@ -328,6 +328,15 @@ impl MethodKind {
     }
 }
 
+/// From this tolerance up, the default method uses exprb43 rather than exprb54s4.
+///
+/// Why: an exprb43 step costs three drag evaluations to exprb54s4's four, and at loose
+/// tolerances both need about one step per communication step, so the cheaper one wins; at
+/// tight tolerances the fifth order needs fewer steps. In the work–precision study the two
+/// cross near an achieved error of 1e-8, which exprb43 reaches at a tolerance of about 1e-7
+/// (its error estimate is of third order, so the error it achieves is 10–100× smaller).
+pub const LOW_ORDER_TOLERANCE: f64 = 1e-7;
+
 /// A configured method with its memory: what an instance integrates with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
@@ -346,7 +355,8 @@ impl Integrator {
         let fixed = |scheme| Integrator::Fixed(FixedStep { scheme, step });
         match kind {
             MethodKind::ExponentialRosenbrock => {
-                Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(RosenbrockScheme::Exprb54s4, tolerance))
+                let scheme = if tolerance >= LOW_ORDER_TOLERANCE { RosenbrockScheme::Exprb43 } else { RosenbrockScheme::Exprb54s4 };
+                Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(scheme, tolerance))
             }
             MethodKind::ExponentialRosenbrock43 => {
                 Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, tolerance))
@@ -392,6 +402,18 @@ impl Method for Integrator {
 mod tests {
     use super::test_support::air;
     use super::*;
+
+    #[test]
+    fn the_default_picks_its_order_by_tolerance() {
+        let scheme = |tol| match Integrator::new(MethodKind::ExponentialRosenbrock, tol, None) {
+            Integrator::ExponentialRosenbrock(m) => m.scheme,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(scheme(1e-9), RosenbrockScheme::Exprb54s4);
+        assert_eq!(scheme(LOW_ORDER_TOLERANCE * 0.99), RosenbrockScheme::Exprb54s4);
+        assert_eq!(scheme(LOW_ORDER_TOLERANCE), RosenbrockScheme::Exprb43);
+        assert_eq!(scheme(1e-3), RosenbrockScheme::Exprb43);
+    }
 
     #[test]
     fn negligible_slip_components_are_dropped_but_a_uniformly_tiny_slip_is_kept() {
