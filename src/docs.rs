@@ -80,9 +80,10 @@ fmi2Error and a log message naming the variable and the value.</p>
 <p><code>solver.method</code> chooses the integrator (items of the enumeration <code>SolverMethod</code>):</p>
 <ul>
 {methods}</ul>
-<p>The default, the exponential Rosenbrock method exprb54s4 (Luan &amp; Ostermann 2014), is of order 5 (stiff
-order 4), with an embedded fourth-order error estimate and step-size control to the relative tolerance
-<code>solver.tolerance</code> (default 1e-9; a tighter tolerance from fmi2SetupExperiment wins). It uses the exact
+<p>The default is an exponential Rosenbrock method with step-size control to the relative tolerance
+<code>solver.tolerance</code> (default 1e-9; a tighter tolerance from fmi2SetupExperiment wins): exprb54s4
+(Luan &amp; Ostermann 2014; order 5, stiff order 4, embedded fourth-order error estimate) below 1e-7, and the
+one stage cheaper exprb43 (Hochbruck, Ostermann &amp; Schweitzer 2009; order 4) from 1e-7 up. It uses the exact
 drag Jacobian, solves the linear part exactly and is therefore stable for any communication step, including
 steps of 10<sup>9</sup> particle relaxation times. The fixed-step methods take <code>solver.step</code> (0: one
 step per communication step); an explicit one whose step would exceed its stability limit sub-steps
