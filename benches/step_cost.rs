@@ -5,7 +5,7 @@
 //! ```
 //!
 //! A 100 µm sand grain thrown into an upward air stream (gravity, buoyancy), 10 ms steps at
-//! tolerance 1e-6 / one step per communication step. Printed: nanoseconds per communication
+//! the default tolerance 1e-9 / one step per communication step. Printed: nanoseconds per communication
 //! step over the first 20 s and over 2000 s, when the slip has long settled (this is where
 //! subnormal slip components would slow every step down without
 //! `Problem::without_negligible_slip`).
@@ -19,7 +19,7 @@ fn nanoseconds_per_step(kind: MethodKind, steps: usize) -> (f64, f64) {
     let particle = Particle { radius: 100e-6, density: 2650.0 };
     let fluid = Fluid { velocity: Vec3::new(0.0, 0.0, 1.0), density: 1.2, viscosity: 1.8e-5 };
     let body = BodyForces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), buoyancy: true };
-    let mut integrator = Integrator::new(kind, 1e-6, None);
+    let mut integrator = Integrator::new(kind, 1e-9, None);
     let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 3.0) };
     let mut internal = 0;
     let start = Instant::now();
