@@ -97,8 +97,13 @@ impl Method for FixedStep {
         let mut current = *state;
         let mut s = 0.0;
         // Velocity Verlet starts, as a LAMMPS run does, from the force at the initial velocity.
-        let mut acc = problem.acceleration(&state.velocity, 0.0);
-        stats.drag_evaluations += (self.scheme == Scheme::VelocityVerlet) as u64;
+        // The other schemes never read it, so they do not pay for the evaluation.
+        let mut acc = if self.scheme == Scheme::VelocityVerlet {
+            stats.drag_evaluations += 1;
+            problem.acceleration(&state.velocity, 0.0)
+        } else {
+            Vec3::zeros()
+        };
         while s < interval {
             current = problem.without_negligible_slip(&current, s);
             let remaining = interval - s;
