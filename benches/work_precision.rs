@@ -66,7 +66,8 @@ struct Scene {
 
 /// Reference states at every communication point: (position, velocity).
 fn read_reference(path: &Path) -> Vec<(Vec3, Vec3)> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e} (run benches/work_precision.py)", path.display()));
+    let text = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run benches/work_precision.py)", path.display()));
     text.lines()
         .skip(1)
         .filter(|l| !l.trim().is_empty())
@@ -89,7 +90,8 @@ fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)
     let body = BodyForces { gravity: scene.gravity.map(Vec3::from), buoyancy: scene.buoyancy };
     let scale_x = reference.iter().map(|r| r.0.amax()).fold(f64::MIN_POSITIVE, f64::max);
     let scale_v = reference.iter().map(|r| r.1.amax()).fold(f64::MIN_POSITIVE, f64::max);
-    let mut state = State { position: Vec3::from(scene.initial_position), velocity: Vec3::from(scene.initial_velocity) };
+    let mut state =
+        State { position: Vec3::from(scene.initial_position), velocity: Vec3::from(scene.initial_velocity) };
     let (mut error, mut internal_steps) = (0.0_f64, 0);
     for (k, want) in reference.iter().enumerate().skip(1) {
         let t = (k - 1) as f64 * scene.comm_step;
@@ -130,7 +132,8 @@ fn main() {
         serde_json::from_str(&std::fs::read_to_string(root.join("benches/scenes.json")).expect("benches/scenes.json"))
             .expect("valid scenes.json");
     let min_seconds = if quick { 0.005 } else { 0.03 };
-    let mut csv = String::from("scene,method,parameter_kind,parameter,error,seconds_per_step,internal_steps_per_step,status\n");
+    let mut csv =
+        String::from("scene,method,parameter_kind,parameter,error,seconds_per_step,internal_steps_per_step,status\n");
     for scene in &scenes {
         if only_scenes.as_ref().is_some_and(|s| !s.contains(&scene.name)) {
             continue;
@@ -142,7 +145,12 @@ fn main() {
         }
         let reference = read_reference(&path);
         let n_steps = (reference.len() - 1) as f64;
-        assert_eq!(n_steps, (scene.duration / scene.comm_step).round(), "{}: reference does not cover the duration", scene.name);
+        assert_eq!(
+            n_steps,
+            (scene.duration / scene.comm_step).round(),
+            "{}: reference does not cover the duration",
+            scene.name
+        );
         for kind in MethodKind::ALL {
             if only_methods.as_ref().is_some_and(|m| !m.iter().any(|n| n == kind.name())) {
                 continue;
@@ -153,7 +161,11 @@ fn main() {
             } else {
                 // 0 = one step per communication step, sub-stepped for stability; then halvings.
                 std::iter::once(0.0)
-                    .chain((0..=if quick { 12 } else { 18 }).step_by(if quick { 3 } else { 1 }).map(|k| scene.comm_step / 2f64.powi(k)))
+                    .chain(
+                        (0..=if quick { 12 } else { 18 })
+                            .step_by(if quick { 3 } else { 1 })
+                            .map(|k| scene.comm_step / 2f64.powi(k)),
+                    )
                     .collect()
             };
             for parameter in sweep {

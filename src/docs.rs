@@ -31,7 +31,8 @@ fn unit(v: &Variable) -> &'static str {
 
 /// The variable table as Markdown, for the README (a test keeps the README's copy equal).
 pub fn variable_table_markdown() -> String {
-    let mut out = String::from("| name | value reference | kind | unit | start | description |\n|---|---|---|---|---|---|\n");
+    let mut out =
+        String::from("| name | value reference | kind | unit | start | description |\n|---|---|---|---|---|---|\n");
     for (vr, v) in VARIABLES.iter().enumerate() {
         out += &format!("| `{}` | {vr} | {} | {} | {} | {} |\n", v.name, kind(v), unit(v), start(v), v.description);
     }

@@ -163,7 +163,11 @@ impl Master {
     }
 
     fn categories(&self) -> Vec<String> {
-        self.md.log_categories.as_ref().map(|c| c.categories.iter().map(|c| c.name.clone()).collect()).unwrap_or_default()
+        self.md
+            .log_categories
+            .as_ref()
+            .map(|c| c.categories.iter().map(|c| c.name.clone()).collect())
+            .unwrap_or_default()
     }
 
     fn records(&self) -> Vec<Record> {
@@ -190,7 +194,9 @@ impl Master {
         callbacks: *const fmi2CallbackFunctions,
         logging_on: bool,
     ) -> fmi2Component {
-        unsafe { fmi2Instantiate(name, kind, guid, resources, callbacks, fmi2False as fmi2Boolean, logging_on as fmi2Boolean) }
+        unsafe {
+            fmi2Instantiate(name, kind, guid, resources, callbacks, fmi2False as fmi2Boolean, logging_on as fmi2Boolean)
+        }
     }
 
     /// A Co-Simulation instance with the right GUID and no resources.
@@ -304,7 +310,9 @@ fn instantiate_refuses_bad_arguments() {
 #[test]
 fn instantiate_accepts_null_and_file_resource_locations() {
     let m = Master::new();
-    for resources in [None, Some(c"file:///tmp"), Some(c"file:///tmp/"), Some(c"file:/tmp/resources"), Some(c"FILE:///TMP")] {
+    for resources in
+        [None, Some(c"file:///tmp"), Some(c"file:///tmp/"), Some(c"file:/tmp/resources"), Some(c"FILE:///TMP")]
+    {
         m.clear();
         let c = m.raw_instantiate(
             c"resources".as_ptr(),
@@ -494,7 +502,10 @@ fn null_instance_is_an_error_everywhere() {
             ("fmi2SetFMUstate", fmi2SetFMUstate(c, state)),
             ("fmi2FreeFMUstate", fmi2FreeFMUstate(c, &mut state)),
             ("fmi2SerializedFMUstateSize", fmi2SerializedFMUstateSize(c, state, &mut size)),
-            ("fmi2GetDirectionalDerivative", fmi2GetDirectionalDerivative(c, &vr, 1, &vr, 1, &dv_known, &mut dv_unknown)),
+            (
+                "fmi2GetDirectionalDerivative",
+                fmi2GetDirectionalDerivative(c, &vr, 1, &vr, 1, &dv_known, &mut dv_unknown),
+            ),
             ("fmi2SetRealInputDerivatives", fmi2SetRealInputDerivatives(c, &vr, 1, &order, &r)),
             ("fmi2GetRealOutputDerivatives", fmi2GetRealOutputDerivatives(c, &vr, 1, &order, &mut r)),
             ("fmi2DoStep", fmi2DoStep(c, 0.0, 0.01, 1)),
@@ -520,7 +531,14 @@ fn set_debug_logging_checks_categories() {
     assert!(!declared.is_empty(), "the model description declares no LogCategories");
     let set = |i: &Instance, on: bool, names: &[&CStr]| {
         let ptrs: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
-        unsafe { fmi2SetDebugLogging(i.0, on as fmi2Boolean, ptrs.len(), if ptrs.is_empty() { null() } else { ptrs.as_ptr() }) }
+        unsafe {
+            fmi2SetDebugLogging(
+                i.0,
+                on as fmi2Boolean,
+                ptrs.len(),
+                if ptrs.is_empty() { null() } else { ptrs.as_ptr() },
+            )
+        }
     };
     let owned: Vec<CString> = declared.iter().map(|n| CString::new(n.as_str()).unwrap()).collect();
     let all: Vec<&CStr> = owned.iter().map(CString::as_c_str).collect();
@@ -567,9 +585,8 @@ fn debug_logging_switches_call_messages() {
         return;
     }
     let m = Master::new();
-    let calls_of = |name: &str| -> usize {
-        m.records().iter().filter(|r| r.category == "logCalls" && r.instance == name).count()
-    };
+    let calls_of =
+        |name: &str| -> usize { m.records().iter().filter(|r| r.category == "logCalls" && r.instance == name).count() };
     let step = |i: &Instance, t: f64| unsafe { ok(fmi2DoStep(i.0, t, 0.01, 1), "fmi2DoStep") };
 
     // loggingOn = false: no debug messages.
@@ -604,7 +621,9 @@ fn debug_logging_switches_call_messages() {
     error(unsafe { fmi2DoStep(quiet.0, 99.0, 0.01, 1) }, "step from a wrong time");
     let records = m.records();
     assert!(
-        records.iter().any(|r| r.status == fmi2Status_fmi2Error && r.instance == "quiet" && r.category == "logStatusError"),
+        records
+            .iter()
+            .any(|r| r.status == fmi2Status_fmi2Error && r.instance == "quiet" && r.category == "logStatusError"),
         "fmi2Error without a logStatusError message: {records:?}"
     );
 }
@@ -697,20 +716,47 @@ fn status_queries() {
     unsafe {
         // fmi2DoStep never returns fmi2Pending, so there is no asynchronous status to give.
         let mut st: fmi2Status = 99;
-        assert_eq!(fmi2GetStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut st), fmi2Status_fmi2Discard, "fmi2GetStatus(fmi2DoStepStatus)");
-        assert_eq!(fmi2GetStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut st), fmi2Status_fmi2Discard, "fmi2GetStatus(fmi2PendingStatus)");
+        assert_eq!(
+            fmi2GetStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut st),
+            fmi2Status_fmi2Discard,
+            "fmi2GetStatus(fmi2DoStepStatus)"
+        );
+        assert_eq!(
+            fmi2GetStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut st),
+            fmi2Status_fmi2Discard,
+            "fmi2GetStatus(fmi2PendingStatus)"
+        );
         let mut s: fmi2String = null();
-        assert_eq!(fmi2GetStringStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut s), fmi2Status_fmi2Discard, "fmi2GetStringStatus");
+        assert_eq!(
+            fmi2GetStringStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut s),
+            fmi2Status_fmi2Discard,
+            "fmi2GetStringStatus"
+        );
         let mut n = 0;
-        assert_eq!(fmi2GetIntegerStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut n), fmi2Status_fmi2Discard, "fmi2GetIntegerStatus");
+        assert_eq!(
+            fmi2GetIntegerStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut n),
+            fmi2Status_fmi2Discard,
+            "fmi2GetIntegerStatus"
+        );
         // Kinds asked of the wrong type.
         let mut r = f64::NAN;
-        assert_eq!(fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut r), fmi2Status_fmi2Discard, "fmi2GetRealStatus(fmi2Terminated)");
+        assert_eq!(
+            fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut r),
+            fmi2Status_fmi2Discard,
+            "fmi2GetRealStatus(fmi2Terminated)"
+        );
         let mut b = 7;
-        assert_eq!(fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut b), fmi2Status_fmi2Discard, "fmi2GetBooleanStatus(fmi2LastSuccessfulTime)");
+        assert_eq!(
+            fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut b),
+            fmi2Status_fmi2Discard,
+            "fmi2GetBooleanStatus(fmi2LastSuccessfulTime)"
+        );
 
         // The kinds that are available.
-        ok(fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut r), "fmi2GetRealStatus(fmi2LastSuccessfulTime)");
+        ok(
+            fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut r),
+            "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
+        );
         assert_eq!(r.to_bits(), t.to_bits(), "fmi2LastSuccessfulTime");
         b = 7;
         ok(fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut b), "fmi2GetBooleanStatus(fmi2Terminated)");
@@ -726,7 +772,9 @@ fn status_queries() {
         error(fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), "fmi2GetRealStatus(NULL)");
     }
     let i = m.initialized(c"status-null");
-    unsafe { error(fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2Terminated, null_mut()), "fmi2GetBooleanStatus(NULL)") };
+    unsafe {
+        error(fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2Terminated, null_mut()), "fmi2GetBooleanStatus(NULL)")
+    };
     let i = m.initialized(c"status-null");
     unsafe { error(fmi2GetStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, null_mut()), "fmi2GetStatus(NULL)") };
     assert_recovers(&m, &i, "fmi2GetStatus(NULL)");
@@ -737,7 +785,8 @@ fn instantiate_and_free_100000_times() {
     let m = Master::new();
     let name = c"loop";
     let once = || {
-        let c = m.raw_instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, m.guid.as_ptr(), null(), &*m.callbacks, false);
+        let c =
+            m.raw_instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, m.guid.as_ptr(), null(), &*m.callbacks, false);
         assert!(!c.is_null());
         c
     };

@@ -4,8 +4,8 @@
 use fmi_schema::fmi2::{self as schema, Fmi2ModelDescription, ScalarVariableElement};
 use particle_drag_fmu::description::{CO_SIMULATION_FLAGS, guid, model_description};
 use particle_drag_fmu::docs::variable_table_markdown;
-use particle_drag_fmu::model::variables::{BaseType, Causality, Initial, Unit, Variability, VARIABLES};
 use particle_drag_fmu::model::LogCategory;
+use particle_drag_fmu::model::variables::{BaseType, Causality, Initial, Unit, VARIABLES, Variability};
 
 fn parsed() -> Fmi2ModelDescription {
     fmi_schema::deserialize(model_description()).expect("fmi-schema parses the generated description")
@@ -95,7 +95,8 @@ fn units_and_log_categories_are_declared() {
     assert_eq!(names, want);
     let newton = units.iter().find(|u| u.name == "N").and_then(|u| u.base_unit.as_ref()).expect("N has a BaseUnit");
     assert_eq!((newton.kg, newton.m, newton.s), (Some(1), Some(1), Some(-2)));
-    let categories: Vec<_> = md.log_categories.as_ref().expect("LogCategories").categories.iter().map(|c| c.name.clone()).collect();
+    let categories: Vec<_> =
+        md.log_categories.as_ref().expect("LogCategories").categories.iter().map(|c| c.name.clone()).collect();
     let want: Vec<_> = LogCategory::ALL.iter().map(|c| c.name().to_string()).collect();
     assert_eq!(categories, want);
 }
@@ -103,8 +104,18 @@ fn units_and_log_categories_are_declared() {
 #[test]
 fn elements_are_in_the_order_of_the_fmi2_xsd() {
     let xml = model_description();
-    let order = ["<CoSimulation", "<UnitDefinitions>", "<LogCategories>", "<DefaultExperiment", "<ModelVariables>", "<ModelStructure>", "<Outputs>", "<InitialUnknowns>"];
-    let positions: Vec<usize> = order.iter().map(|tag| xml.find(tag).unwrap_or_else(|| panic!("{tag} missing"))).collect();
+    let order = [
+        "<CoSimulation",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment",
+        "<ModelVariables>",
+        "<ModelStructure>",
+        "<Outputs>",
+        "<InitialUnknowns>",
+    ];
+    let positions: Vec<usize> =
+        order.iter().map(|tag| xml.find(tag).unwrap_or_else(|| panic!("{tag} missing"))).collect();
     assert!(positions.windows(2).all(|w| w[0] < w[1]), "{positions:?}");
     for (flag, value) in CO_SIMULATION_FLAGS {
         assert!(xml.contains(&format!("{flag}=\"{value}\"")), "{flag}");

@@ -2,7 +2,6 @@
 
 mod support;
 
-
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
 use particle_drag_fmu::model::Var;
@@ -43,7 +42,8 @@ fn truncated_corrupted_or_foreign_bytes_are_refused_and_change_nothing() {
     fmu.initialise();
     fmu.run(0.0, 5);
     let bytes = fmu.serialize(fmu.get_state());
-    let outputs = |f: &Fmu| [Var::PositionX, Var::PositionZ, Var::VelocityX, Var::VelocityZ].map(|v| f.get(v).to_bits());
+    let outputs =
+        |f: &Fmu| [Var::PositionX, Var::PositionZ, Var::VelocityX, Var::VelocityZ].map(|v| f.get(v).to_bits());
     let mut cases: Vec<Vec<u8>> = vec![bytes[..bytes.len() / 2].to_vec(), Vec::new(), b"not a state at all".to_vec()];
     let mut flipped = bytes.clone();
     let mid = flipped.len() / 2;

@@ -103,7 +103,8 @@ impl Harness {
         let status = unsafe {
             match *op {
                 Op::Setup { start, stop } => {
-                    let s = fmi2SetupExperiment(c, 0, 0.0, start, stop.is_some() as i32, stop.map_or(0.0, |d| start + d));
+                    let s =
+                        fmi2SetupExperiment(c, 0, 0.0, start, stop.is_some() as i32, stop.map_or(0.0, |d| start + d));
                     if s == OK {
                         self.time = start;
                         self.stop = stop.map(|d| start + d);
@@ -171,7 +172,12 @@ impl Harness {
                             }
                             let mut back: fmi2FMUstate = null_mut();
                             let s = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, size, &mut back);
-                            assert_eq!(s == OK, corrupt.is_none(), "deserialize of {} bytes", if corrupt.is_some() { "corrupted" } else { "intact" });
+                            assert_eq!(
+                                s == OK,
+                                corrupt.is_none(),
+                                "deserialize of {} bytes",
+                                if corrupt.is_some() { "corrupted" } else { "intact" }
+                            );
                             if s == OK {
                                 self.states.push((back, life, time, stop));
                             }

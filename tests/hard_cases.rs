@@ -53,7 +53,10 @@ fn communication_steps_from_a_thousandth_to_a_billion_relaxation_times() {
             assert!(finite(v), "h/tau = 1e{exponent}: {v:?}");
             let d = (v[0].powi(2) + v[1].powi(2) + (v[2] - terminal).powi(2)).sqrt();
             // A monotone approach to the terminal velocity (to rounding).
-            assert!(d <= distance * (1.0 + 1e-12) + 1e-12 * terminal.abs(), "h/tau = 1e{exponent}: {d} after {distance}");
+            assert!(
+                d <= distance * (1.0 + 1e-12) + 1e-12 * terminal.abs(),
+                "h/tau = 1e{exponent}: {d} after {distance}"
+            );
             distance = d;
         }
         let v = fmu.velocity();
@@ -68,7 +71,11 @@ fn zero_and_subnormal_relative_velocities_give_no_nan_and_vanishing_drag() {
     for slip in [0.0, 1e-300, 1e-320] {
         let fmu = Fmu::new("hard-subnormal");
         let mut reals = case_reals(&case);
-        reals.extend([(Var::FluidVelocityX, 0.25), (Var::InitialVelocityX, 0.25 + slip), (Var::InitialVelocityY, slip)]);
+        reals.extend([
+            (Var::FluidVelocityX, 0.25),
+            (Var::InitialVelocityX, 0.25 + slip),
+            (Var::InitialVelocityY, slip),
+        ]);
         fmu.start(&reals, &[]);
         for i in 0..10 {
             assert_eq!(fmu.step(i as f64 * 0.01, 0.01), OK);
@@ -108,7 +115,8 @@ fn slip_of_a_million_metres_per_second_stays_finite_and_matches_the_closed_form(
 fn bubbles_to_heavy_particles_and_thin_to_viscous_fluids() {
     for density_ratio in [1e-3, 1e-1, 1.0, 10.0, 1e4] {
         for viscosity in [1e-12, 1e-6, 1e-3, 1.0, 1e3] {
-            let case = Case { radius: 100e-6, particle_density: 1000.0 * density_ratio, fluid_density: 1000.0, viscosity };
+            let case =
+                Case { radius: 100e-6, particle_density: 1000.0 * density_ratio, fluid_density: 1000.0, viscosity };
             let tau = case.mass() / case.stokes_coefficient();
             let fmu = Fmu::new("hard-grid");
             fmu.start(&case_reals(&case), &[(Var::GravityEnabled, true), (Var::BuoyancyEnabled, true)]);

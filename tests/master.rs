@@ -60,8 +60,8 @@ impl Fmu {
             "{} does not exist: run `cargo xtask package` first (or set PARTICLE_DRAG_FMU)",
             path.display()
         );
-        let import: Fmi2Import = fmi::import::from_path(&path)
-            .unwrap_or_else(|e| panic!("cannot import {}: {e}", path.display()));
+        let import: Fmi2Import =
+            fmi::import::from_path(&path).unwrap_or_else(|e| panic!("cannot import {}: {e}", path.display()));
         let md = import.model_description();
         assert_eq!(md.fmi_version, "2.0");
         assert!(md.co_simulation.is_some(), "the FMU declares no CoSimulation interface");
@@ -128,14 +128,7 @@ impl Fmu {
         inst.get_real(&self.outputs, &mut r).expect("get_real of the outputs");
         let mut steps = [0];
         inst.get_integer(&[self.steps_vr], &mut steps).expect("get_integer(solver.steps)");
-        Sample {
-            t,
-            x: [r[0], r[1], r[2]],
-            v: [r[3], r[4], r[5]],
-            f: [r[6], r[7], r[8]],
-            re: r[9],
-            steps: steps[0],
-        }
+        Sample { t, x: [r[0], r[1], r[2]], v: [r[3], r[4], r[5]], f: [r[6], r[7], r[8]], re: r[9], steps: steps[0] }
     }
 
     /// Initializes `inst` for `run`, then steps it by each of `steps`; returns the sample after
@@ -182,10 +175,7 @@ impl Run {
     /// A run with the particle and fluid of `case`.
     fn of(case: &Case) -> Run {
         Run {
-            params: vec![
-                ("particle.radius", Real(case.radius)),
-                ("particle.density", Real(case.particle_density)),
-            ],
+            params: vec![("particle.radius", Real(case.radius)), ("particle.density", Real(case.particle_density))],
             inputs: vec![("fluid.density", Real(case.fluid_density)), ("fluid.viscosity", Real(case.viscosity))],
             ..Run::default()
         }
@@ -353,11 +343,7 @@ fn particle_relaxes_to_a_uniform_fluid_velocity() {
     for s in &samples {
         let slip = sub(s.v, u);
         let expected = scale(case.slip_speed(speed, s.t), dir);
-        assert!(
-            norm(sub(slip, expected)) <= 1e-8 * speed,
-            "t = {}: slip {slip:?}, closed form {expected:?}",
-            s.t
-        );
+        assert!(norm(sub(slip, expected)) <= 1e-8 * speed, "t = {}: slip {slip:?}, closed form {expected:?}", s.t);
         let w = norm(slip);
         assert!(w <= previous + 1e-15 * speed, "t = {}: slip speed grew from {previous} to {w}", s.t);
         previous = w;
@@ -406,7 +392,12 @@ fn stokes_regime_matches_the_closed_form() {
                 assert!(rel_err(s.x, x) <= allowed, "r = {}: t = {:e}: x = {:?}, Stokes {x:?}", case.radius, s.t, s.x);
             }
             let f = scale(-case.stokes_coefficient(), s.v);
-            assert!(rel_err(s.f, f) <= 1e-12 + q0, "r = {}: drag {:?} vs Stokes {f:?} at the FMU's v", case.radius, s.f);
+            assert!(
+                rel_err(s.f, f) <= 1e-12 + q0,
+                "r = {}: drag {:?} vs Stokes {f:?} at the FMU's v",
+                case.radius,
+                s.f
+            );
         }
     }
 }
@@ -442,12 +433,7 @@ fn shot_into_still_fluid_matches_the_closed_form() {
         assert!(rel_err(s.v, v) <= 1e-8, "t = {}: v = {:?}, closed form {v:?} (rel {:e})", s.t, s.v, rel_err(s.v, v));
         let d = case.slip_distance(w0, s.t);
         let x = add(x0, scale(d, dir));
-        assert!(
-            norm(sub(s.x, x)) <= 1e-8 * d.max(w0 * H),
-            "t = {}: x = {:?}, expected {x:?} (distance {d})",
-            s.t,
-            s.x
-        );
+        assert!(norm(sub(s.x, x)) <= 1e-8 * d.max(w0 * H), "t = {}: x = {:?}, expected {x:?} (distance {d})", s.t, s.x);
         // The outputs at the FMU's velocity: Re relative error equals the velocity's, the
         // drag's is at most (1 + 0.687) times it.
         assert!(rel(s.re, case.reynolds(w)) <= 1e-8, "t = {}: Re = {}, expected {}", s.t, s.re, case.reynolds(w));
@@ -504,7 +490,10 @@ fn terminal_velocity_with_gravity_and_buoyancy() {
     for (what, case) in [
         ("glass bead in water", Case::glass_in_water(0.25e-3)),
         ("sand in air", Case::sand_in_air(80e-6)),
-        ("barely heavier than water", Case { radius: 0.1e-3, particle_density: 1050.0, fluid_density: 1000.0, viscosity: 1e-3 }),
+        (
+            "barely heavier than water",
+            Case { radius: 0.1e-3, particle_density: 1050.0, fluid_density: 1000.0, viscosity: 1e-3 },
+        ),
     ] {
         let g = [0.0, 0.0, -G0];
         let run = Run::of(&case).gravity(g).param("buoyancy.enabled", Bool(true));
@@ -525,7 +514,10 @@ fn variable_step_sizes_agree_with_fixed_ones() {
     let v0 = [3.0, 0.0, -4.0];
     let runs = [
         ("shot into still fluid", Run::of(&case).initial_velocity(v0)),
-        ("settling with buoyancy", Run::of(&case).initial_velocity(v0).gravity([0.0, 1.0, -G0]).param("buoyancy.enabled", Bool(true))),
+        (
+            "settling with buoyancy",
+            Run::of(&case).initial_velocity(v0).gravity([0.0, 1.0, -G0]).param("buoyancy.enabled", Bool(true)),
+        ),
         ("in a moving fluid", Run::of(&case).initial_velocity(v0).vec_input("fluid.velocity", [-1.0, 2.0, 0.5])),
     ];
     for (what, run) in runs {
@@ -612,7 +604,9 @@ fn reset_then_rerun_is_bit_identical_to_a_fresh_instance() {
     inst.reset().unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    for name in ["particle.radius", "particle.density", "fluid.velocity.x", "particle.initial_velocity.x", "solver.tolerance"] {
+    for name in
+        ["particle.radius", "particle.density", "fluid.velocity.x", "particle.initial_velocity.x", "solver.tolerance"]
+    {
         let mut value = [f64::NAN];
         inst.get_real(&[fmu.vr(name)], &mut value).unwrap();
         assert_eq!(value[0].to_bits(), fmu.start_real(name).to_bits(), "{name} after reset");
@@ -696,7 +690,9 @@ fn other_out_of_order_calls_are_errors() {
 #[test]
 fn setting_a_fixed_parameter_after_initialization_is_an_error() {
     let fmu = Fmu::load();
-    for (name, value) in [("particle.radius", Real(1e-3)), ("particle.initial_velocity.x", Real(1.0)), ("gravity.enabled", Bool(true))] {
+    for (name, value) in
+        [("particle.radius", Real(1e-3)), ("particle.initial_velocity.x", Real(1.0)), ("gravity.enabled", Bool(true))]
+    {
         let mut inst = fmu.instance("late-param");
         let run = Run::default();
         fmu.init(&mut inst, &run).unwrap();
@@ -878,7 +874,11 @@ fn bad_parameter_values_are_refused() {
             assert_error(inst.set_real(&[fmu.vr(name)], &[value]), &what);
             let mut got = [f64::NAN];
             inst.get_real(&[fmu.vr(name)], &mut got).unwrap();
-            assert_eq!(got[0].to_bits(), fmu.start_real(name).to_bits(), "{what}: the value was stored although refused");
+            assert_eq!(
+                got[0].to_bits(),
+                fmu.start_real(name).to_bits(),
+                "{what}: the value was stored although refused"
+            );
             assert_refuses_steps_then_recovers(&fmu, &mut inst, 0.0, &what);
         }
     }
@@ -917,7 +917,11 @@ fn bad_input_values_are_refused() {
             assert_error(inst.set_real(&[fmu.vr(name)], &[value]), &what);
             let mut got = [f64::NAN];
             inst.get_real(&[fmu.vr(name)], &mut got).unwrap();
-            assert_eq!(got[0].to_bits(), fmu.start_real(name).to_bits(), "{what}: the value was stored although refused");
+            assert_eq!(
+                got[0].to_bits(),
+                fmu.start_real(name).to_bits(),
+                "{what}: the value was stored although refused"
+            );
             assert_refuses_steps_then_recovers(&fmu, &mut inst, t, &what);
         }
     }
@@ -965,11 +969,8 @@ fn eight_runs() -> Vec<Run> {
     (0..8)
         .map(|i| {
             let f = i as f64;
-            let case = if i % 2 == 0 {
-                Case::sand_in_air(20e-6 * (f + 1.0))
-            } else {
-                Case::glass_in_water(50e-6 * (f + 1.0))
-            };
+            let case =
+                if i % 2 == 0 { Case::sand_in_air(20e-6 * (f + 1.0)) } else { Case::glass_in_water(50e-6 * (f + 1.0)) };
             let mut run = Run::of(&case)
                 .initial_velocity([0.1 * f, -0.2 * f + 0.3, 1.0 - 0.1 * f])
                 .initial_position([f, 0.0, -f]);

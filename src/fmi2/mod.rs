@@ -56,7 +56,8 @@ unsafe fn guard(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -
         Ok(Ok(status)) => to_c_status(status),
         Ok(Err(failure)) => to_c_status(failure.status),
         Err(payload) => {
-            let message = format!("{}: internal error (panic: {}); the instance is unusable", call.name(), panic_text(&*payload));
+            let message =
+                format!("{}: internal error (panic: {}); the instance is unusable", call.name(), panic_text(&*payload));
             // The body unwound, so nothing borrows the instance any more.
             let _ = catch_unwind(AssertUnwindSafe(|| unsafe { &mut *ptr.as_ptr() }.fail(Status::Fatal, &message)));
             fmi2Status_fmi2Fatal
@@ -291,7 +292,12 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     unsafe { guard(c, Call::GetReal, |m| m.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
 }
 
@@ -300,7 +306,12 @@ pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueRefer
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe { guard(c, Call::GetInteger, |m| m.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
 }
 
@@ -309,7 +320,12 @@ pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::GetBoolean, |m| {
             let vrs = slice(vr, nvr, "vr[]")?;
@@ -329,7 +345,12 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `vr` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::GetString, |m| {
             slice_mut(value, nvr, "value[]")?;
@@ -343,7 +364,12 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     unsafe { guard(c, Call::SetReal, |m| m.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
 }
 
@@ -352,7 +378,12 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     unsafe { guard(c, Call::SetInteger, |m| m.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
 }
 
@@ -361,7 +392,12 @@ pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `vr` and `value` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::SetBoolean, |m| {
             let flags: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
@@ -375,7 +411,12 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
 /// # Safety
 /// `vr` must be NULL or point to `nvr` elements.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::SetString, |m| {
             slice(value, nvr, "value[]")?;
@@ -445,7 +486,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 /// # Safety
 /// `c` must be a live instance; `size` NULL or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::SerializedFMUstateSize, |m| {
             let size = out(size, "size")?;
@@ -460,7 +505,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 /// # Safety
 /// `c` must be a live instance; `serializedState` NULL or `size` writable bytes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::SerializeFMUstate, |m| {
             let bytes = m.serialize_fmu_state(required(FMUstate)?)?;
@@ -483,7 +533,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 /// `c` must be a live instance; `serializedState` NULL or `size` readable bytes; `FMUstate`
 /// NULL or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::DeSerializeFMUstate, |m| {
             let slot = out(FMUstate, "FMUstate")?;
@@ -528,7 +583,11 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::SetRealInputDerivatives, |m| {
-            m.set_real_input_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?)
+            m.set_real_input_derivatives(
+                slice(vr, nvr, "vr[]")?,
+                slice(order, nvr, "order[]")?,
+                slice(value, nvr, "value[]")?,
+            )
         })
     }
 }
@@ -547,7 +606,11 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     unsafe {
         guard(c, Call::GetRealOutputDerivatives, |m| {
-            m.get_real_output_derivatives(slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?)
+            m.get_real_output_derivatives(
+                slice(vr, nvr, "vr[]")?,
+                slice(order, nvr, "order[]")?,
+                slice_mut(value, nvr, "value[]")?,
+            )
         })
     }
 }
@@ -575,7 +638,9 @@ pub unsafe extern "C" fn fmi2DoStep(
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe {
         guard(c, Call::CancelStep, |_| {
-            Err(Failure::error("no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")"))
+            Err(Failure::error(
+                "no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")",
+            ))
         })
     }
 }
@@ -632,7 +697,11 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 /// # Safety
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::GetIntegerStatus, |m| {
             out(value, "value")?;
@@ -646,7 +715,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKin
 /// # Safety
 /// `c` must be a live instance; `value` NULL or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::GetBooleanStatus, |m| {
             let value = out(value, "value")?;
@@ -665,7 +738,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 /// # Safety
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         guard(c, Call::GetStringStatus, |m| {
             out(value, "value")?;

@@ -230,9 +230,8 @@ impl Instance {
     }
 
     fn variable(&self, vr: u32, base: BaseType) -> CallResult<Var> {
-        let var = Var::from_vr(vr).ok_or_else(|| {
-            Failure::error(format!("unknown value reference {vr} (the model has 0..{})", COUNT - 1))
-        })?;
+        let var = Var::from_vr(vr)
+            .ok_or_else(|| Failure::error(format!("unknown value reference {vr} (the model has 0..{})", COUNT - 1)))?;
         let def = var.def();
         if def.base.access() != base {
             return Err(Failure::error(format!(
@@ -429,7 +428,8 @@ impl Instance {
 
     /// The method the parameters choose, fresh (no step size carried yet).
     fn configured_integrator(&self) -> Integrator {
-        let kind = MethodKind::from_value(self.value(Var::SolverMethod) as i64).unwrap_or(MethodKind::ExponentialRosenbrock);
+        let kind =
+            MethodKind::from_value(self.value(Var::SolverMethod) as i64).unwrap_or(MethodKind::ExponentialRosenbrock);
         let step = self.value(Var::SolverStep);
         Integrator::new(kind, self.effective_tolerance(), (step > 0.0).then_some(step))
     }
@@ -461,11 +461,11 @@ impl Instance {
         if let Some(stop) = self.stop_time
             && t + h > stop + TIME_TOLERANCE * stop.abs().max(h)
         {
-            return Err(Failure::error(format!(
-                "the step from {t:e} s by {h:e} s ends after stopTime = {stop:e} s"
-            )));
+            return Err(Failure::error(format!("the step from {t:e} s by {h:e} s ends after stopTime = {stop:e} s")));
         }
-        for var in [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ, Var::FluidDensity, Var::FluidViscosity] {
+        for var in
+            [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ, Var::FluidDensity, Var::FluidViscosity]
+        {
             self.check_value(var, self.value(var))?;
         }
         let problem = Problem::new(&self.particle(), &self.fluid(), &self.body_forces(), self.input_derivatives);
@@ -519,7 +519,9 @@ impl Instance {
             return Err(Failure::error(format!("{name} is not {what}")));
         }
         if order != 1 {
-            return Err(Failure::error(format!("derivative order {order} of {name}: only first derivatives are supported")));
+            return Err(Failure::error(format!(
+                "derivative order {order} of {name}: only first derivatives are supported"
+            )));
         }
         Ok(var)
     }
@@ -599,8 +601,14 @@ impl Instance {
     fn check_snapshot(s: &Snapshot) -> CallResult<(States, [f64; COUNT])> {
         let bad = |why: String| Err(Failure::error(format!("invalid FMU state: {why}")));
         let Some(state) = States::from_bits(s.state).filter(|st| {
-            [States::INSTANTIATED, States::INITIALIZATION_MODE, States::STEP_COMPLETE, States::STEP_FAILED, States::TERMINATED]
-                .contains(st)
+            [
+                States::INSTANTIATED,
+                States::INITIALIZATION_MODE,
+                States::STEP_COMPLETE,
+                States::STEP_FAILED,
+                States::TERMINATED,
+            ]
+            .contains(st)
         }) else {
             return bad(format!("life-cycle state bits {:#x}", s.state));
         };
@@ -661,9 +669,9 @@ impl Instance {
     }
 
     fn held_state(&mut self, handle: u64) -> CallResult<&mut Snapshot> {
-        self.fmu_states
-            .get_mut(&handle)
-            .ok_or_else(|| Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)")))
+        self.fmu_states.get_mut(&handle).ok_or_else(|| {
+            Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)"))
+        })
     }
 
     /// fmi2GetFMUstate: stores the current state under a new handle, or over `existing`.
@@ -680,10 +688,9 @@ impl Instance {
 
     /// fmi2FreeFMUstate.
     pub fn free_fmu_state(&mut self, handle: u64) -> CallResult {
-        self.fmu_states
-            .remove(&handle)
-            .map(|_| Status::Ok)
-            .ok_or_else(|| Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed already?)")))
+        self.fmu_states.remove(&handle).map(|_| Status::Ok).ok_or_else(|| {
+            Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed already?)"))
+        })
     }
 
     /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state.

@@ -185,9 +185,19 @@ mod tests {
     #[test]
     fn after_fatal_only_free_is_allowed() {
         let all = [
-            Call::SetDebugLogging, Call::FreeInstance, Call::SetupExperiment, Call::EnterInitializationMode,
-            Call::ExitInitializationMode, Call::Terminate, Call::Reset, Call::GetReal, Call::SetReal,
-            Call::GetFMUstate, Call::DoStep, Call::CancelStep, Call::GetStatus,
+            Call::SetDebugLogging,
+            Call::FreeInstance,
+            Call::SetupExperiment,
+            Call::EnterInitializationMode,
+            Call::ExitInitializationMode,
+            Call::Terminate,
+            Call::Reset,
+            Call::GetReal,
+            Call::SetReal,
+            Call::GetFMUstate,
+            Call::DoStep,
+            Call::CancelStep,
+            Call::GetStatus,
         ];
         for call in all {
             assert_eq!(call.allowed_in().contains(States::FATAL), call == Call::FreeInstance, "{call:?}");

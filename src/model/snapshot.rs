@@ -108,10 +108,7 @@ pub fn decode(bytes: &[u8], guid: &str) -> Result<Snapshot, String> {
         return Err("checksum mismatch: the bytes are corrupted".into());
     }
     if theirs != guid.as_bytes() {
-        return Err(format!(
-            "the state belongs to model {} but this FMU is {guid}",
-            String::from_utf8_lossy(theirs)
-        ));
+        return Err(format!("the state belongs to model {} but this FMU is {guid}", String::from_utf8_lossy(theirs)));
     }
     postcard::from_bytes(payload).map_err(|e| format!("undecodable payload: {e}"))
 }

@@ -62,12 +62,7 @@ impl DragModel {
         let speed = safe_norm(w);
         let reynolds = self.reynolds_per_speed * speed;
         let correction = SN_COEFFICIENT * reynolds.powf(SN_EXPONENT);
-        DragEvaluation {
-            speed,
-            reynolds,
-            correction,
-            coefficient: self.stokes_coefficient * (1.0 + correction),
-        }
+        DragEvaluation { speed, reynolds, correction, coefficient: self.stokes_coefficient * (1.0 + correction) }
     }
 
     /// Drag force on the particle, −k(|w|)·w \[N\].

@@ -1,7 +1,7 @@
 //! The driver shared by the error-controlled methods: trial steps, acceptance, landing exactly
 //! on the communication point, and the step size carried to the next call.
 
-use super::{Problem, SolveError, State, StepSizeController, Stats};
+use super::{Problem, SolveError, State, Stats, StepSizeController};
 use crate::physics::Vec3;
 
 /// Largest number of internal step attempts in one communication step.
@@ -58,11 +58,7 @@ pub fn integrate(
         current = problem.without_negligible_slip(&current, s);
         let inc = trial(&current, s, step);
         stats.drag_evaluations += inc.evaluations;
-        let err = if inc.is_finite() {
-            problem.error_norm(&current, &inc, step) / tolerance
-        } else {
-            f64::INFINITY
-        };
+        let err = if inc.is_finite() { problem.error_norm(&current, &inc, step) / tolerance } else { f64::INFINITY };
         let proposal = controller.next(step, err);
         if controller.accepts(err) {
             stats.accepted += 1;

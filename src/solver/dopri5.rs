@@ -10,7 +10,7 @@
 //! stage of a step reuses the last stage of the accepted step before it (FSAL).
 
 use super::adaptive::{self, Increment};
-use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
+use super::{Method, Problem, SolveError, State, Stats, StepSizeController};
 use crate::physics::Vec3;
 
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -26,15 +26,8 @@ const A: [[f64; 6]; 7] = [
 /// Fifth-order weights (the last row of A: the method is FSAL).
 const B: [f64; 7] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0];
 /// Fifth- minus fourth-order weights: the error estimate.
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
+const E: [f64; 7] =
+    [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
 
 /// The error-controlled Dormand–Prince 5(4) method.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -87,12 +80,20 @@ impl Method for Dopri5 {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
         // (local time, velocity, acceleration) of the last stage of the last trial.
         let mut fsal: Option<(f64, Vec3, Vec3)> = None;
-        adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |y, s, h| {
-            let k1 = fsal.filter(|(t, v, _)| *t == s && *v == y.velocity).map(|(_, _, a)| a);
-            let (increment, k7) = Self::trial(problem, y, s, h, k1);
-            fsal = Some((s + h, y.velocity + increment.dv, k7));
-            increment
-        })
+        adaptive::integrate(
+            problem,
+            state,
+            interval,
+            self.tolerance,
+            &self.controller,
+            &mut self.next_step,
+            |y, s, h| {
+                let k1 = fsal.filter(|(t, v, _)| *t == s && *v == y.velocity).map(|(_, _, a)| a);
+                let (increment, k7) = Self::trial(problem, y, s, h, k1);
+                fsal = Some((s + h, y.velocity + increment.dv, k7));
+                increment
+            },
+        )
     }
 }
 
@@ -105,7 +106,8 @@ mod tests {
     #[test]
     fn fixed_steps_converge_with_order_five() {
         // A 20 µm grain (τ ≈ 13 ms) over 0.1 s: steps from τ/2 down to τ/16, in the asymptotic range.
-        let problem = Problem::new(&Particle { radius: 20e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem =
+            Problem::new(&Particle { radius: 20e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
         let t_end = 0.1;
         let exact = decelerating_speed(&problem, 2.0, t_end);
         let errors: Vec<f64> = [16, 32, 64, 128]

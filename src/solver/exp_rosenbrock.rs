@@ -32,7 +32,7 @@ use crate::physics::Vec3;
 
 use super::adaptive::{self, Increment};
 use super::phi::{phi_1_to_5, phi1};
-use super::{Method, Problem, SolveError, State, StepSizeController, Stats};
+use super::{Method, Problem, SolveError, State, Stats, StepSizeController};
 
 /// Which exponential Rosenbrock scheme.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -207,21 +207,29 @@ impl Linearised {
 
 impl Method for ExponentialRosenbrock {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
-        adaptive::integrate(problem, state, interval, self.tolerance, &self.controller, &mut self.next_step, |current, s, h| {
-            let w0 = current.velocity - problem.fluid_velocity_at(s);
-            let (t, evaluations) = match self.scheme {
-                RosenbrockScheme::Exprb43 => (Self::trial(problem, &w0, h), 3),
-                RosenbrockScheme::Exprb54s4 => (Self::trial54(problem, &w0, h), 4),
-            };
-            Increment {
-                dx: t.dx + problem.fluid_displacement(s, h),
-                dv: t.dw + problem.fluid_acceleration * h,
-                error_x: t.error_x,
-                error_v: t.error_w,
-                evaluations,
-                rate: Some(t.rate),
-            }
-        })
+        adaptive::integrate(
+            problem,
+            state,
+            interval,
+            self.tolerance,
+            &self.controller,
+            &mut self.next_step,
+            |current, s, h| {
+                let w0 = current.velocity - problem.fluid_velocity_at(s);
+                let (t, evaluations) = match self.scheme {
+                    RosenbrockScheme::Exprb43 => (Self::trial(problem, &w0, h), 3),
+                    RosenbrockScheme::Exprb54s4 => (Self::trial54(problem, &w0, h), 4),
+                };
+                Increment {
+                    dx: t.dx + problem.fluid_displacement(s, h),
+                    dv: t.dw + problem.fluid_acceleration * h,
+                    error_x: t.error_x,
+                    error_v: t.error_w,
+                    evaluations,
+                    rate: Some(t.rate),
+                }
+            },
+        )
     }
 }
 

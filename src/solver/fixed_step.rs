@@ -145,7 +145,8 @@ mod tests {
 
     /// Velocity error of `scheme` at fixed step `h` on the closed-form deceleration.
     fn error(scheme: Scheme, h: f64) -> f64 {
-        let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem =
+            Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
         let mut method = FixedStep { scheme, step: Some(h) };
         let start = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 0.0) };
         let t_end = 0.064;

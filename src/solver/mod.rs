@@ -355,7 +355,11 @@ impl Integrator {
         let fixed = |scheme| Integrator::Fixed(FixedStep { scheme, step });
         match kind {
             MethodKind::ExponentialRosenbrock => {
-                let scheme = if tolerance >= LOW_ORDER_TOLERANCE { RosenbrockScheme::Exprb43 } else { RosenbrockScheme::Exprb54s4 };
+                let scheme = if tolerance >= LOW_ORDER_TOLERANCE {
+                    RosenbrockScheme::Exprb43
+                } else {
+                    RosenbrockScheme::Exprb54s4
+                };
                 Integrator::ExponentialRosenbrock(ExponentialRosenbrock::new(scheme, tolerance))
             }
             MethodKind::ExponentialRosenbrock43 => {
@@ -419,7 +423,8 @@ mod tests {
     fn negligible_slip_components_are_dropped_but_a_uniformly_tiny_slip_is_kept() {
         let mut fluid = air();
         fluid.velocity = Vec3::new(1.0, 2.0, 3.0);
-        let problem = Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &fluid, &BodyForces::NONE, Vec3::zeros());
+        let problem =
+            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &fluid, &BodyForces::NONE, Vec3::zeros());
         let state = |w: Vec3| State { position: Vec3::zeros(), velocity: fluid.velocity + w };
         // 1e-120 of the largest component: dropped (the velocity component becomes the fluid's).
         let settled = problem.without_negligible_slip(&state(Vec3::new(0.5, 0.5e-120, -0.25)), 0.0);
@@ -429,7 +434,8 @@ mod tests {
         assert_eq!(problem.without_negligible_slip(&kept, 0.0), kept);
         // Every component tiny, even subnormal: nothing is dropped.
         let tiny = State { position: Vec3::zeros(), velocity: Vec3::new(1e-320, 3e-321, 0.0) };
-        let at_rest = Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let at_rest =
+            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
         assert_eq!(at_rest.without_negligible_slip(&tiny, 0.0), tiny);
     }
 }

@@ -285,4 +285,3 @@ mod self_checks {
         assert!(rel(case.drag_magnitude(v), case.mass() * G0) < 1e-14);
     }
 }
-

@@ -169,4 +169,3 @@ impl Drop for Fmu {
         unsafe { fmi2FreeInstance(self.c) }
     }
 }
-
