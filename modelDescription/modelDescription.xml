@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{6ee92676-5052-1430-9e38-0e4ab5382a04}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{53e37169-d1b1-9f6b-04f7-eab1697f0b54}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -32,9 +32,9 @@
       <Enumeration>
         <Item name="exponential_rosenbrock" value="1" description="Exponential Rosenbrock, error-controlled (solver.tolerance), unconditionally stable (default): exprb54s4 (order 5, stiff order 4) below tolerance 1e-7, exprb43 (order 4) from 1e-7 up"/>
         <Item name="exponential_euler" value="2" description="Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"/>
-        <Item name="velocity_verlet" value="3" description="Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h &lt; 2/beta"/>
-        <Item name="explicit_euler" value="4" description="Explicit Euler: 1st order, fixed step, stable for h &lt; 2/beta"/>
-        <Item name="rk4" value="5" description="Classic Runge-Kutta: 4th order, fixed step, stable for h &lt; 2.785/beta"/>
+        <Item name="velocity_verlet" value="3" description="Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h &lt; 2/(beta*(1+alpha))"/>
+        <Item name="explicit_euler" value="4" description="Explicit Euler: 1st order, fixed step, stable for h &lt; 2/(beta*(1+alpha))"/>
+        <Item name="rk4" value="5" description="Classic Runge-Kutta: 4th order, fixed step, stable for h &lt; 2.785/(beta*(1+alpha))"/>
         <Item name="dopri5" value="6" description="Dormand-Prince 5(4): error-controlled (solver.tolerance), explicit"/>
         <Item name="exponential_rosenbrock_43" value="7" description="Exponential Rosenbrock exprb43: order 4, error-controlled (solver.tolerance), unconditionally stable"/>
       </Enumeration>
@@ -45,7 +45,7 @@
     <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
-    <Category name="logCalls" description="Every fmi2 call with its arguments (debug)"/>
+    <Category name="logCalls" description="Every fmi2 call with its arguments (variables by name, values, times), and the values a getter returned (debug)"/>
     <Category name="logSolver" description="Integrator statistics of every communication step (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.01"/>

@@ -74,7 +74,10 @@ which equals &minus;&frac12;&middot;C<sub>d</sub>&middot;&rho;<sub>f</sub>&middo
 C<sub>d</sub> = 24/Re&middot;(1 + 0.15&middot;Re<sup>0.687</sup>). The particle obeys dx/dt = v, m&middot;dv/dt = F + body forces.</p>
 <p>Defaults follow LAMMPS: the fluid is at rest and only drag acts. Gravity (m&middot;g) acts when
 <code>gravity.enabled</code> is true; buoyancy (&minus;&rho;<sub>f</sub>&middot;V&middot;g) when <code>buoyancy.enabled</code>
-is true as well. The fluid inputs are held constant over each communication step.</p>
+is true as well. The fluid density and viscosity are held constant over each communication step, and so is
+the fluid velocity unless the master gives its first time derivatives (fmi2SetRealInputDerivatives;
+<code>canInterpolateInputs</code>): then it varies linearly over the step. Setting a velocity value clears its
+derivative.</p>
 <p>Invalid values (r, &rho;<sub>p</sub>, &rho;<sub>f</sub> or &mu;<sub>f</sub> &le; 0, any NaN or infinity) are refused with
 fmi2Error and a log message naming the variable and the value.</p>
 <h2>Solver</h2>

@@ -15,6 +15,11 @@
 //! * [`fmi2`]: the 34 exported `extern "C"` functions, each a thin shim that catches
 //!   panics, checks the call against the state machine and delegates to [`model::Instance`].
 
+// Every public item says what it is: the docs are part of the product (docs.rs, the FMU's
+// documentation), and a gate keeps them from going missing.
+#![deny(missing_docs)]
+
+pub mod decimal;
 pub mod description;
 pub mod docs;
 pub mod fmi2;

@@ -5,7 +5,7 @@ mod support;
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
 use particle_drag_fmu::model::Var;
-use support::{ERROR, Fmu, OK};
+use support::{ERROR, Fmu, OK, messages};
 
 #[test]
 fn a_state_taken_mid_run_replays_the_same_future_bit_for_bit() {
@@ -92,8 +92,8 @@ fn reset_then_the_same_inputs_is_bit_identical_to_a_fresh_instance() {
     assert_eq!(reused.run(0.0, 40), want);
 }
 
-/// Reference for a linearly varying fluid velocity: classic RK4 with 2000 substeps per
-/// communication step on dv/dt = −k(|v − u_f(t)|)(v − u_f(t))/m + g(1 − ρf/ρp), written here
+/// Reference for a linearly varying fluid velocity: classic RK4 with 20 000 steps over `t_end`
+/// on dv/dt = −k(|v − u_f(t)|)(v − u_f(t))/m + g(1 − ρf/ρp), written here
 /// independently of the FMU's exponential integrator.
 fn rk4_reference(radius: f64, v0: [f64; 3], u0: f64, du: f64, t_end: f64) -> [f64; 3] {
     let (rho_p, rho_f, mu, g) = (2650.0, 1.2, 1.8e-5, -9.80665);
@@ -124,7 +124,7 @@ fn rk4_reference(radius: f64, v0: [f64; 3], u0: f64, du: f64, t_end: f64) -> [f6
 
 #[test]
 fn input_derivatives_make_the_fluid_velocity_vary_linearly_over_a_step() {
-    let fmu = Fmu::new("state");
+    let fmu = Fmu::new("state-input-derivatives");
     fmu.initialise();
     // u_f,x(t) = 0.5 + 4·t over one 0.1 s step, given as value + derivative at t = 0.
     assert_eq!(fmu.set(Var::FluidVelocityX, 0.5), OK);
@@ -138,8 +138,22 @@ fn input_derivatives_make_the_fluid_velocity_vary_linearly_over_a_step() {
     }
     // The FMU reports the input as it extrapolated it to the end of the step.
     assert!((fmu.get(Var::FluidVelocityX) - 0.9).abs() < 1e-15);
-    // Second and higher derivatives are refused, as are derivatives of outputs.
+    // Second and higher derivatives are refused, with a message that says so.
     assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &2, &1.0) }, ERROR);
+    let log = messages("state-input-derivatives");
+    assert!(log.iter().any(|m| m.contains("only first derivatives")), "{log:?}");
+}
+
+#[test]
+fn an_input_derivative_of_an_output_is_refused() {
+    // A fresh instance: after the fmi2Error above every further call would be refused for the
+    // Error state alone, which would prove nothing about outputs.
+    let fmu = Fmu::new("state-output-derivative");
+    fmu.initialise();
+    let vr = Var::PositionX as u32;
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &1, &1.0) }, ERROR);
+    let log = messages("state-output-derivative");
+    assert!(log.iter().any(|m| m.contains("particle.position.x is not an input")), "{log:?}");
 }
 
 #[test]
@@ -152,7 +166,8 @@ fn output_derivatives_are_the_time_derivatives_of_the_outputs() {
     let mut d = [0.0; 3];
     assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, vrs.as_ptr(), 3, orders.as_ptr(), d.as_mut_ptr()) }, OK);
     assert_eq!(d[0], fmu.get(Var::VelocityX));
-    // Compare with a centred difference of the FMU's own trajectory around t = 0.03 s.
+    // Compare with a forward difference of the FMU's own trajectory from t = 0.03 s over
+    // dt = 1e-5 s: its error is about dt/2 times the second derivative, well inside 1e-3.
     let t = 0.03;
     let probe = |dt: f64| {
         let s = fmu.get_state();

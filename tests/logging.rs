@@ -71,3 +71,37 @@ fn error_messages_name_the_function_the_variable_and_the_value() {
         "{log:?}"
     );
 }
+
+#[test]
+fn log_calls_writes_every_call_with_its_arguments_and_what_a_getter_returned() {
+    let fmu = Fmu::new("log-calls");
+    // The call that switches logCalls on is not logged (it was off then); the next one is.
+    assert_eq!(set_logging(&fmu, true, &["logCalls"]), OK);
+    assert_eq!(set_logging(&fmu, true, &["logCalls"]), OK);
+    assert_eq!(fmu.set(Var::ParticleRadius, 2.5e-5), OK);
+    fmu.initialise();
+    assert_eq!(fmu.step(0.0, 0.01), OK);
+    let z = fmu.get(Var::PositionZ);
+    let log = messages("log-calls");
+    let has = |line: &str| log.iter().any(|m| m == line);
+    assert!(has("fmi2SetDebugLogging(loggingOn = true, categories = [\"logCalls\"])"), "{log:?}");
+    assert!(has("fmi2SetReal(particle.radius = 2.5e-5)"), "{log:?}");
+    assert!(has("fmi2SetBoolean(gravity.enabled = true)"), "{log:?}");
+    assert!(has("fmi2SetupExperiment(tolerance = undefined, startTime = 0 s, stopTime = undefined)"), "{log:?}");
+    assert!(has("fmi2ExitInitializationMode()"), "{log:?}");
+    assert!(
+        has("fmi2DoStep(currentCommunicationPoint = 0 s, communicationStepSize = 0.01 s, \
+             noSetFMUStatePriorToCurrentPoint = false)"),
+        "{log:?}"
+    );
+    assert!(has("fmi2GetReal(particle.position.z)"), "{log:?}");
+    // The value handed back is written exactly: it parses to the same bits.
+    let returned = log
+        .iter()
+        .find_map(|m| m.strip_prefix("fmi2GetReal returned particle.position.z = "))
+        .unwrap_or_else(|| panic!("no returned value in {log:?}"));
+    assert_eq!(returned.parse::<f64>().unwrap().to_bits(), z.to_bits(), "{returned}");
+    // Arguments of a refused call are logged as well, NULL arrays included.
+    assert_eq!(unsafe { fmi2GetReal(fmu.c, std::ptr::null(), 2, std::ptr::null_mut()) }, ERROR);
+    assert!(messages("log-calls").iter().any(|m| m == "fmi2GetReal(vr = NULL)"), "{:?}", messages("log-calls"));
+}

@@ -1,12 +1,22 @@
 //! The master's logger callback as a [`LogSink`].
 
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
+use std::sync::OnceLock;
 
 use fmi_sys::fmi2::{fmi2CallbackLogger, fmi2ComponentEnvironment};
 
 use crate::model::{LogCategory, LogSink, Status};
 
 use super::to_c_status;
+
+/// The category's name as the C string the master's logger receives.
+fn c_name(category: LogCategory) -> &'static CStr {
+    static NAMES: OnceLock<Vec<CString>> = OnceLock::new();
+    let names = NAMES.get_or_init(|| {
+        LogCategory::ALL.iter().map(|c| CString::new(c.name()).expect("category names have no NUL")).collect()
+    });
+    &names[category as usize]
+}
 
 /// Delivers messages through `fmi2CallbackFunctions.logger`.
 pub(super) struct CallbackLogger {
@@ -27,7 +37,7 @@ impl LogSink for CallbackLogger {
                 self.environment,
                 self.instance_name.as_ptr(),
                 to_c_status(status),
-                category.c_name().as_ptr(),
+                c_name(category).as_ptr(),
                 c"%s".as_ptr(),
                 text.as_ptr(),
             )

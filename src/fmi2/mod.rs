@@ -8,6 +8,7 @@
 
 #![allow(non_snake_case, non_upper_case_globals)]
 
+mod call_log;
 mod logger;
 
 use std::ffi::{CStr, CString, c_char};
@@ -15,6 +16,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use fmi_sys::fmi2::*;
 
+use crate::decimal::Decimal;
 use crate::description;
 use crate::model::{Call, CallResult, Failure, Instance, LogCategory, LogSink, Status};
 
@@ -39,10 +41,16 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `body` on the instance behind `c` as FMI function `call`, and returns its status.
+/// `args` writes the call's arguments for the logCalls category; it runs only when that is on.
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
-unsafe fn guard(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -> CallResult) -> fmi2Status {
+unsafe fn guard(
+    c: fmi2Component,
+    call: Call,
+    args: impl FnOnce() -> String,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
     let Some(ptr) = std::ptr::NonNull::new(c as *mut Instance) else {
         return fmi2Status_fmi2Error;
     };
@@ -50,7 +58,7 @@ unsafe fn guard(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -
         // SAFETY: the caller guarantees `c` is a live instance; the master calls one instance
         // from one thread at a time (FMI 2.0, section 2.1.6).
         let instance = unsafe { &mut *ptr.as_ptr() };
-        instance.run(call, body)
+        instance.run(call, args, body)
     }));
     match result {
         Ok(Ok(status)) => to_c_status(status),
@@ -97,6 +105,34 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
 fn out<'a, T>(ptr: *mut T, what: &str) -> CallResult<&'a mut T> {
     // SAFETY: a non-NULL output pointer from the master points to a writable value.
     unsafe { ptr.as_mut() }.ok_or_else(|| Failure::error(format!("{what} is NULL")))
+}
+
+/// Logs, under logCalls, what a getter hands back to the master.
+fn log_returned(m: &Instance, call: Call, text: impl FnOnce() -> String) {
+    m.log(Status::Ok, LogCategory::Calls, || format!("{} returned {}", call.name(), text()));
+}
+
+/// The `fmi2StatusKind` argument of a status query, by name.
+fn status_kind(kind: fmi2StatusKind) -> String {
+    let name = match kind {
+        fmi2StatusKind_fmi2DoStepStatus => "fmi2DoStepStatus",
+        fmi2StatusKind_fmi2PendingStatus => "fmi2PendingStatus",
+        fmi2StatusKind_fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime",
+        fmi2StatusKind_fmi2Terminated => "fmi2Terminated",
+        _ => return format!("s = {kind} (unknown)"),
+    };
+    format!("s = {name}")
+}
+
+/// The in/out `fmi2FMUstate*` argument: NULL, or the handle it holds (NULL: a new state).
+///
+/// # Safety
+/// `slot` must be NULL or readable.
+unsafe fn state_slot(slot: *const fmi2FMUstate) -> String {
+    match unsafe { slot.as_ref() } {
+        None => "FMUstate = NULL".to_string(),
+        Some(state) => format!("*FMUstate = {state:?}"),
+    }
 }
 
 fn unsupported(what: &str) -> CallResult {
@@ -173,7 +209,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if let Err(message) = check_resource_location(text(fmuResourceLocation).as_deref()) {
             return refuse(message);
         }
-        let instance = Instance::new(loggingOn != 0, Box::new(sink));
+        let instance = Instance::new(description::guid(), loggingOn != 0, Box::new(sink));
         instance.log(Status::Ok, LogCategory::Calls, || format!("fmi2Instantiate(\"{name}\")"));
         Some(Box::into_raw(Box::new(instance)) as fmi2Component)
     }));
@@ -189,7 +225,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if c.is_null() {
         return;
     }
-    unsafe { guard(c, Call::FreeInstance, |_| Ok(Status::Ok)) };
+    unsafe { guard(c, Call::FreeInstance, String::new, |_| Ok(Status::Ok)) };
     // SAFETY: `c` came from Box::into_raw in fmi2Instantiate.
     let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
 }
@@ -206,7 +242,18 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetDebugLogging, |m| {
+        let args = || {
+            let names = match call_log::elements(categories, nCategories) {
+                None => "NULL".to_string(),
+                Some(ps) => ps
+                    .iter()
+                    .map(|&p| if p.is_null() { "NULL".into() } else { format!("{:?}", CStr::from_ptr(p)) })
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            };
+            format!("loggingOn = {}, categories = [{names}]", loggingOn != 0)
+        };
+        guard(c, Call::SetDebugLogging, args, |m| {
             let names = slice(categories, nCategories, "categories[]")?;
             let mut owned = Vec::with_capacity(names.len());
             for &p in names {
@@ -238,7 +285,18 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetupExperiment, |m| {
+        let args = || {
+            let optional = |defined: fmi2Boolean, x: f64, unit: &str| {
+                if defined != 0 { format!("{}{unit}", Decimal(x)) } else { "undefined".to_string() }
+            };
+            format!(
+                "tolerance = {}, startTime = {} s, stopTime = {}",
+                optional(toleranceDefined, tolerance, ""),
+                Decimal(startTime),
+                optional(stopTimeDefined, stopTime, " s")
+            )
+        };
+        guard(c, Call::SetupExperiment, args, |m| {
             m.setup_experiment(
                 (toleranceDefined != 0).then_some(tolerance),
                 startTime,
@@ -254,7 +312,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::EnterInitializationMode, Instance::enter_initialization_mode) }
+    unsafe { guard(c, Call::EnterInitializationMode, String::new, Instance::enter_initialization_mode) }
 }
 
 /// fmi2ExitInitializationMode.
@@ -263,7 +321,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::ExitInitializationMode, Instance::exit_initialization_mode) }
+    unsafe { guard(c, Call::ExitInitializationMode, String::new, Instance::exit_initialization_mode) }
 }
 
 /// fmi2Terminate.
@@ -272,7 +330,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::Terminate, Instance::terminate) }
+    unsafe { guard(c, Call::Terminate, String::new, Instance::terminate) }
 }
 
 /// fmi2Reset.
@@ -281,7 +339,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::Reset, Instance::reset) }
+    unsafe { guard(c, Call::Reset, String::new, Instance::reset) }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -298,7 +356,18 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::GetReal, |m| m.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
+    unsafe {
+        guard(
+            c,
+            Call::GetReal,
+            || call_log::names(vr, nvr),
+            |m| {
+                let status = m.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)?;
+                log_returned(m, Call::GetReal, || call_log::assignments(vr, value, nvr, Decimal));
+                Ok(status)
+            },
+        )
+    }
 }
 
 /// fmi2GetInteger.
@@ -312,7 +381,18 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::GetInteger, |m| m.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
+    unsafe {
+        guard(
+            c,
+            Call::GetInteger,
+            || call_log::names(vr, nvr),
+            |m| {
+                let status = m.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)?;
+                log_returned(m, Call::GetInteger, || call_log::assignments(vr, value, nvr, |x| x));
+                Ok(status)
+            },
+        )
+    }
 }
 
 /// fmi2GetBoolean.
@@ -327,16 +407,22 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetBoolean, |m| {
-            let vrs = slice(vr, nvr, "vr[]")?;
-            let out = slice_mut(value, nvr, "value[]")?;
-            let mut flags = vec![false; nvr];
-            let status = m.get_boolean(vrs, &mut flags)?;
-            for (o, f) in out.iter_mut().zip(flags) {
-                *o = f as fmi2Boolean;
-            }
-            Ok(status)
-        })
+        guard(
+            c,
+            Call::GetBoolean,
+            || call_log::names(vr, nvr),
+            |m| {
+                let vrs = slice(vr, nvr, "vr[]")?;
+                let out = slice_mut(value, nvr, "value[]")?;
+                let mut flags = vec![false; nvr];
+                let status = m.get_boolean(vrs, &mut flags)?;
+                for (o, f) in out.iter_mut().zip(flags) {
+                    *o = f as fmi2Boolean;
+                }
+                log_returned(m, Call::GetBoolean, || call_log::assignments(vr, value, nvr, |b| b != 0));
+                Ok(status)
+            },
+        )
     }
 }
 
@@ -352,10 +438,15 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetString, |m| {
-            slice_mut(value, nvr, "value[]")?;
-            m.no_strings(slice(vr, nvr, "vr[]")?)
-        })
+        guard(
+            c,
+            Call::GetString,
+            || call_log::names(vr, nvr),
+            |m| {
+                slice_mut(value, nvr, "value[]")?;
+                m.no_strings(slice(vr, nvr, "vr[]")?)
+            },
+        )
     }
 }
 
@@ -370,7 +461,14 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::SetReal, |m| m.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
+    unsafe {
+        guard(
+            c,
+            Call::SetReal,
+            || call_log::assignments(vr, value, nvr, Decimal),
+            |m| m.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?),
+        )
+    }
 }
 
 /// fmi2SetInteger.
@@ -384,7 +482,14 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::SetInteger, |m| m.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?)) }
+    unsafe {
+        guard(
+            c,
+            Call::SetInteger,
+            || call_log::assignments(vr, value, nvr, |x| x),
+            |m| m.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?),
+        )
+    }
 }
 
 /// fmi2SetBoolean.
@@ -399,10 +504,15 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetBoolean, |m| {
-            let flags: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
-            m.set_boolean(slice(vr, nvr, "vr[]")?, &flags)
-        })
+        guard(
+            c,
+            Call::SetBoolean,
+            || call_log::assignments(vr, value, nvr, |b| b != 0),
+            |m| {
+                let flags: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
+                m.set_boolean(slice(vr, nvr, "vr[]")?, &flags)
+            },
+        )
     }
 }
 
@@ -418,10 +528,15 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetString, |m| {
-            slice(value, nvr, "value[]")?;
-            m.no_strings(slice(vr, nvr, "vr[]")?)
-        })
+        guard(
+            c,
+            Call::SetString,
+            || call_log::names(vr, nvr),
+            |m| {
+                slice(value, nvr, "value[]")?;
+                m.no_strings(slice(vr, nvr, "vr[]")?)
+            },
+        )
     }
 }
 
@@ -447,11 +562,16 @@ fn required(state: fmi2FMUstate) -> CallResult<u64> {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetFMUstate, |m| {
-            let slot = out(FMUstate, "FMUstate")?;
-            *slot = as_state(m.get_fmu_state(handle(*slot))?);
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            Call::GetFMUstate,
+            || state_slot(FMUstate),
+            |m| {
+                let slot = out(FMUstate, "FMUstate")?;
+                *slot = as_state(m.get_fmu_state(handle(*slot))?);
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -461,7 +581,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe { guard(c, Call::SetFMUstate, |m| m.set_fmu_state(required(FMUstate)?)) }
+    unsafe {
+        guard(c, Call::SetFMUstate, || format!("FMUstate = {FMUstate:?}"), |m| m.set_fmu_state(required(FMUstate)?))
+    }
 }
 
 /// fmi2FreeFMUstate: frees `*FMUstate` and sets it to NULL (NULL is a no-op).
@@ -471,13 +593,18 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe {
-        guard(c, Call::FreeFMUstate, |m| {
-            let slot = out(FMUstate, "FMUstate")?;
-            let Some(h) = handle(*slot) else { return Ok(Status::Ok) };
-            m.free_fmu_state(h)?;
-            *slot = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            Call::FreeFMUstate,
+            || state_slot(FMUstate),
+            |m| {
+                let slot = out(FMUstate, "FMUstate")?;
+                let Some(h) = handle(*slot) else { return Ok(Status::Ok) };
+                m.free_fmu_state(h)?;
+                *slot = std::ptr::null_mut();
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -492,11 +619,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SerializedFMUstateSize, |m| {
-            let size = out(size, "size")?;
-            *size = m.serialize_fmu_state(required(FMUstate)?)?.len();
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            Call::SerializedFMUstateSize,
+            || format!("FMUstate = {FMUstate:?}"),
+            |m| {
+                let size = out(size, "size")?;
+                *size = m.serialize_fmu_state(required(FMUstate)?)?.len();
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -512,18 +644,23 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SerializeFMUstate, |m| {
-            let bytes = m.serialize_fmu_state(required(FMUstate)?)?;
-            if size < bytes.len() {
-                return Err(Failure::error(format!(
-                    "size = {size} is smaller than the {} bytes fmi2SerializedFMUstateSize gives",
-                    bytes.len()
-                )));
-            }
-            let buffer = slice_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
-            buffer.copy_from_slice(&bytes);
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            Call::SerializeFMUstate,
+            || format!("FMUstate = {FMUstate:?}, size = {size}"),
+            |m| {
+                let bytes = m.serialize_fmu_state(required(FMUstate)?)?;
+                if size < bytes.len() {
+                    return Err(Failure::error(format!(
+                        "size = {size} is smaller than the {} bytes fmi2SerializedFMUstateSize gives",
+                        bytes.len()
+                    )));
+                }
+                let buffer = slice_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
+                buffer.copy_from_slice(&bytes);
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -540,12 +677,17 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::DeSerializeFMUstate, |m| {
-            let slot = out(FMUstate, "FMUstate")?;
-            let bytes = slice(serializedState as *const u8, size, "serializedState")?;
-            *slot = as_state(m.deserialize_fmu_state(bytes, handle(*slot))?);
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            Call::DeSerializeFMUstate,
+            || format!("size = {size}, {}", state_slot(FMUstate)),
+            |m| {
+                let slot = out(FMUstate, "FMUstate")?;
+                let bytes = slice(serializedState as *const u8, size, "serializedState")?;
+                *slot = as_state(m.deserialize_fmu_state(bytes, handle(*slot))?);
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -563,7 +705,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { guard(c, Call::GetDirectionalDerivative, |_| unsupported("providesDirectionalDerivative=\"false\"")) }
+    unsafe {
+        guard(
+            c,
+            Call::GetDirectionalDerivative,
+            || format!("nUnknown = {_nUnknown}, nKnown = {_nKnown}"),
+            |_| unsupported("providesDirectionalDerivative=\"false\""),
+        )
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -582,13 +731,18 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetRealInputDerivatives, |m| {
-            m.set_real_input_derivatives(
-                slice(vr, nvr, "vr[]")?,
-                slice(order, nvr, "order[]")?,
-                slice(value, nvr, "value[]")?,
-            )
-        })
+        guard(
+            c,
+            Call::SetRealInputDerivatives,
+            || call_log::derivatives(vr, order, value, nvr),
+            |m| {
+                m.set_real_input_derivatives(
+                    slice(vr, nvr, "vr[]")?,
+                    slice(order, nvr, "order[]")?,
+                    slice(value, nvr, "value[]")?,
+                )
+            },
+        )
     }
 }
 
@@ -605,13 +759,20 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetRealOutputDerivatives, |m| {
-            m.get_real_output_derivatives(
-                slice(vr, nvr, "vr[]")?,
-                slice(order, nvr, "order[]")?,
-                slice_mut(value, nvr, "value[]")?,
-            )
-        })
+        guard(
+            c,
+            Call::GetRealOutputDerivatives,
+            || call_log::derivative_names(vr, order, nvr),
+            |m| {
+                let status = m.get_real_output_derivatives(
+                    slice(vr, nvr, "vr[]")?,
+                    slice(order, nvr, "order[]")?,
+                    slice_mut(value, nvr, "value[]")?,
+                )?;
+                log_returned(m, Call::GetRealOutputDerivatives, || call_log::derivatives(vr, order, value, nvr));
+                Ok(status)
+            },
+        )
     }
 }
 
@@ -624,10 +785,18 @@ pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
-    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     // noSetFMUStatePriorToCurrentPoint needs nothing: the instance keeps no history.
-    unsafe { guard(c, Call::DoStep, |m| m.do_step(currentCommunicationPoint, communicationStepSize)) }
+    let args = || {
+        format!(
+            "currentCommunicationPoint = {} s, communicationStepSize = {} s, noSetFMUStatePriorToCurrentPoint = {}",
+            Decimal(currentCommunicationPoint),
+            Decimal(communicationStepSize),
+            noSetFMUStatePriorToCurrentPoint != 0
+        )
+    };
+    unsafe { guard(c, Call::DoStep, args, |m| m.do_step(currentCommunicationPoint, communicationStepSize)) }
 }
 
 /// fmi2CancelStep: the FMU runs synchronously, so there is never a step to cancel.
@@ -637,7 +806,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe {
-        guard(c, Call::CancelStep, |_| {
+        guard(c, Call::CancelStep, String::new, |_| {
             Err(Failure::error(
                 "no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")",
             ))
@@ -666,10 +835,15 @@ fn status_unavailable(m: &Instance, kind: fmi2StatusKind) -> CallResult {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetStatus, |m| {
-            out(value, "value")?;
-            status_unavailable(m, s)
-        })
+        guard(
+            c,
+            Call::GetStatus,
+            || status_kind(s),
+            |m| {
+                out(value, "value")?;
+                status_unavailable(m, s)
+            },
+        )
     }
 }
 
@@ -680,15 +854,20 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetRealStatus, |m| {
-            let value = out(value, "value")?;
-            if s == fmi2StatusKind_fmi2LastSuccessfulTime {
-                *value = m.last_successful_time();
-                Ok(Status::Ok)
-            } else {
-                status_unavailable(m, s)
-            }
-        })
+        guard(
+            c,
+            Call::GetRealStatus,
+            || status_kind(s),
+            |m| {
+                let value = out(value, "value")?;
+                if s == fmi2StatusKind_fmi2LastSuccessfulTime {
+                    *value = m.last_successful_time();
+                    Ok(Status::Ok)
+                } else {
+                    status_unavailable(m, s)
+                }
+            },
+        )
     }
 }
 
@@ -703,10 +882,15 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetIntegerStatus, |m| {
-            out(value, "value")?;
-            status_unavailable(m, s)
-        })
+        guard(
+            c,
+            Call::GetIntegerStatus,
+            || status_kind(s),
+            |m| {
+                out(value, "value")?;
+                status_unavailable(m, s)
+            },
+        )
     }
 }
 
@@ -721,15 +905,20 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetBooleanStatus, |m| {
-            let value = out(value, "value")?;
-            if s == fmi2StatusKind_fmi2Terminated {
-                *value = fmi2False as fmi2Boolean;
-                Ok(Status::Ok)
-            } else {
-                status_unavailable(m, s)
-            }
-        })
+        guard(
+            c,
+            Call::GetBooleanStatus,
+            || status_kind(s),
+            |m| {
+                let value = out(value, "value")?;
+                if s == fmi2StatusKind_fmi2Terminated {
+                    *value = fmi2False as fmi2Boolean;
+                    Ok(Status::Ok)
+                } else {
+                    status_unavailable(m, s)
+                }
+            },
+        )
     }
 }
 
@@ -744,10 +933,15 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        guard(c, Call::GetStringStatus, |m| {
-            out(value, "value")?;
-            status_unavailable(m, s)
-        })
+        guard(
+            c,
+            Call::GetStringStatus,
+            || status_kind(s),
+            |m| {
+                out(value, "value")?;
+                status_unavailable(m, s)
+            },
+        )
     }
 }
 

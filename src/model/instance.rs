@@ -1,5 +1,6 @@
 //! The safe instance API: everything an FMI call does, with Rust types and `Result`s.
 
+use crate::decimal::{Decimal, Decimals};
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
 use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 
@@ -38,6 +39,9 @@ const TIME_TOLERANCE: f64 = 1e-9;
 
 /// One instance of the model.
 pub struct Instance {
+    /// The GUID of the model description this instance was created for; it tags serialized
+    /// FMU states, so that bytes of another model are refused.
+    guid: String,
     sink: Box<dyn LogSink>,
     logging: [bool; LogCategory::ALL.len()],
     state: States,
@@ -68,16 +72,17 @@ fn start_values() -> [f64; COUNT] {
 
 fn fmt_value(var: &Variable, value: f64) -> String {
     match var.unit {
-        Some(unit) if unit != super::variables::Unit::One => format!("{value:e} {}", unit.symbol()),
-        Some(_) => format!("{value:e}"),
-        None => format!("{value}"),
+        Some(unit) if unit != super::variables::Unit::One => format!("{} {}", Decimal(value), unit.symbol()),
+        _ => Decimal(value).to_string(),
     }
 }
 
 impl Instance {
-    /// A freshly instantiated instance with start values, logging to `sink`.
-    pub fn new(logging_on: bool, sink: Box<dyn LogSink>) -> Self {
+    /// A freshly instantiated instance of the model with GUID `guid`, with start values,
+    /// logging to `sink`.
+    pub fn new(guid: impl Into<String>, logging_on: bool, sink: Box<dyn LogSink>) -> Self {
         let mut instance = Instance {
+            guid: guid.into(),
             sink,
             logging: LogCategory::ALL.map(|c| c.on_by_default(logging_on)),
             state: States::INSTANTIATED,
@@ -125,11 +130,16 @@ impl Instance {
         }
     }
 
-    /// Runs `body` as FMI function `call`: checks the call against the life cycle, logs the
-    /// failure (prefixed with the function's name) and moves to the Error or Fatal state when
-    /// the call fails.
-    pub fn run<T>(&mut self, call: Call, body: impl FnOnce(&mut Self) -> CallResult<T>) -> CallResult<T> {
-        self.log(Status::Ok, LogCategory::Calls, || call.name().to_string());
+    /// Runs `body` as FMI function `call`: logs the call with its arguments (`args`, built only
+    /// when logCalls is on), checks it against the life cycle, logs the failure (prefixed with
+    /// the function's name) and moves to the Error or Fatal state when the call fails.
+    pub fn run<T>(
+        &mut self,
+        call: Call,
+        args: impl FnOnce() -> String,
+        body: impl FnOnce(&mut Self) -> CallResult<T>,
+    ) -> CallResult<T> {
+        self.log(Status::Ok, LogCategory::Calls, || format!("{}({})", call.name(), args()));
         let result = if call.allowed_in().contains(self.state) {
             body(self)
         } else {
@@ -179,17 +189,21 @@ impl Instance {
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
-            return Err(Failure::error(format!("startTime = {start} must be finite")));
+            return Err(Failure::error(format!("startTime = {} s must be finite", Decimal(start))));
         }
         if let Some(stop) = stop
             && !(stop.is_finite() && stop >= start)
         {
-            return Err(Failure::error(format!("stopTime = {stop} must be finite and >= startTime = {start}")));
+            return Err(Failure::error(format!(
+                "stopTime = {} s must be finite and >= startTime = {} s",
+                Decimal(stop),
+                Decimal(start)
+            )));
         }
         if let Some(tol) = tolerance
             && !(tol.is_finite() && tol > 0.0)
         {
-            return Err(Failure::error(format!("tolerance = {tol} must be a finite number > 0")));
+            return Err(Failure::error(format!("tolerance = {} must be a finite number > 0", Decimal(tol))));
         }
         self.start_time = start;
         self.time = start;
@@ -242,7 +256,9 @@ impl Instance {
         Ok(var)
     }
 
-    /// The current value of `var` (Booleans as 0/1), with outputs brought up to date.
+    /// The stored value of `var` (Booleans as 0/1): what was set, or what the last step or
+    /// initialization left. The drag force and the Reynolds number are not stored; the getters
+    /// compute them from the state and the inputs as they are at the call.
     pub fn value(&self, var: Var) -> f64 {
         self.values[var as usize]
     }
@@ -268,10 +284,10 @@ impl Instance {
             };
             if !value.is_finite() {
                 return Err(Failure::error(format!(
-                    "{} = {value} overflows f64 at the current state and inputs (velocity {:?} m/s, fluid velocity {:?} m/s)",
+                    "{} = {value} overflows f64 at the current state and inputs (velocity {} m/s, fluid velocity {} m/s)",
                     var.def().name,
-                    self.vec3(Var::VelocityX).as_slice(),
-                    self.vec3(Var::FluidVelocityX).as_slice()
+                    Decimals(self.vec3(Var::VelocityX).as_slice()),
+                    Decimals(self.vec3(Var::FluidVelocityX).as_slice())
                 )));
             }
             *slot = convert(value);
@@ -303,7 +319,7 @@ impl Instance {
                 def.name,
                 fmt_value(def, value),
                 match def.domain.bounds() {
-                    (Some(lo), Some(hi)) => format!(" [{lo:e}, {hi:e}]"),
+                    (Some(lo), Some(hi)) => format!(" [{}, {}]", Decimal(lo), Decimal(hi)),
                     _ => String::new(),
                 }
             )));
@@ -447,21 +463,30 @@ impl Instance {
             panic!("injected fault at t = {t}");
         }
         if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!("communicationStepSize = {h:e} must be a finite number > 0")));
+            return Err(Failure::error(format!(
+                "communicationStepSize = {} s must be a finite number > 0",
+                Decimal(h)
+            )));
         }
         let slack = TIME_TOLERANCE * self.time.abs().max(h);
         // Written so that a NaN communication point fails the test too.
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !((t - self.time).abs() <= slack) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t:e} s is not the FMU's current time {:e} s",
-                self.time
+                "currentCommunicationPoint = {} s is not the FMU's current time {} s",
+                Decimal(t),
+                Decimal(self.time)
             )));
         }
         if let Some(stop) = self.stop_time
             && t + h > stop + TIME_TOLERANCE * stop.abs().max(h)
         {
-            return Err(Failure::error(format!("the step from {t:e} s by {h:e} s ends after stopTime = {stop:e} s")));
+            return Err(Failure::error(format!(
+                "the step from {} s by {} s ends after stopTime = {} s",
+                Decimal(t),
+                Decimal(h),
+                Decimal(stop)
+            )));
         }
         for var in
             [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ, Var::FluidDensity, Var::FluidViscosity]
@@ -477,11 +502,11 @@ impl Instance {
                 // read fmi2LastSuccessfulTime and decide.
                 self.state = States::STEP_FAILED;
                 self.log(Status::Discard, LogCategory::StatusDiscard, || {
-                    format!("fmi2DoStep: step from t = {t:e} s discarded: {e}")
+                    format!("fmi2DoStep: step from t = {} s discarded: {e}", Decimal(t))
                 });
                 return Ok(Status::Discard);
             }
-            Err(e) => return Err(Failure::error(format!("integration from t = {t:e} s failed: {e}"))),
+            Err(e) => return Err(Failure::error(format!("integration from t = {} s failed: {e}", Decimal(t)))),
         };
         self.solver = solver;
         self.set_vec3(Var::PositionX, &next.position);
@@ -493,13 +518,13 @@ impl Instance {
         self.time = t + h;
         self.log(Status::Ok, LogCategory::Solver, || {
             format!(
-                "t = {:e} s, {}: {} steps accepted, {} rejected, {} drag evaluations, next step {:e} s",
-                self.time,
+                "t = {} s, {}: {} steps accepted, {} rejected, {} drag evaluations, next step {}",
+                Decimal(self.time),
                 MethodKind::from_value(self.value(Var::SolverMethod) as i64).map_or("?", |m| m.name()),
                 stats.accepted,
                 stats.rejected,
                 stats.drag_evaluations,
-                self.solver.next_step().unwrap_or(f64::NAN)
+                self.solver.next_step().map_or_else(|| "fixed".to_string(), |h| format!("{} s", Decimal(h)))
             )
         });
         Ok(Status::Ok)
@@ -535,14 +560,15 @@ impl Instance {
             let var = self.first_derivative_of(vr, order, Causality::Input)?;
             let name = var.def().name;
             if !value.is_finite() {
-                return Err(Failure::error(format!("d({name})/dt = {value} must be finite")));
+                return Err(Failure::error(format!("d({name})/dt = {} must be finite", Decimal(value))));
             }
             match FLUID_VELOCITY.iter().position(|v| *v == var) {
                 Some(i) => updates.push((i, value)),
                 None if value == 0.0 => {}
                 None => {
                     return Err(Failure::error(format!(
-                        "d({name})/dt = {value:e}: {name} is held constant over a step; only the fluid velocity can vary"
+                        "d({name})/dt = {}: {name} is held constant over a step; only the fluid velocity can vary",
+                        Decimal(value)
                     )));
                 }
             }
@@ -695,13 +721,13 @@ impl Instance {
 
     /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state.
     pub fn serialize_fmu_state(&mut self, handle: u64) -> CallResult<Vec<u8>> {
-        let s = self.held_state(handle)?;
-        Ok(snapshot::encode(s, crate::description::guid()))
+        let s = self.held_state(handle)?.clone();
+        Ok(snapshot::encode(&s, &self.guid))
     }
 
     /// fmi2DeSerializeFMUstate: a held state from bytes, checked whole before it is kept.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: Option<u64>) -> CallResult<u64> {
-        let s = snapshot::decode(bytes, crate::description::guid()).map_err(Failure::error)?;
+        let s = snapshot::decode(bytes, &self.guid).map_err(Failure::error)?;
         Self::check_snapshot(&s)?;
         self.store_state(existing, s)
     }

@@ -1,7 +1,5 @@
 //! Log categories, statuses and the sink that carries messages to the master.
 
-use std::ffi::CStr;
-
 /// Status of an FMI call, mirroring `fmi2Status` (without `fmi2Pending`: calls are synchronous).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
@@ -28,7 +26,7 @@ pub enum LogCategory {
     StatusError,
     /// Calls that return fmi2Fatal.
     StatusFatal,
-    /// Every fmi2 call with its arguments.
+    /// Every fmi2 call with its arguments, and the values a getter returned.
     Calls,
     /// Integrator statistics of each step.
     Solver,
@@ -45,22 +43,16 @@ impl LogCategory {
         LogCategory::Solver,
     ];
 
-    /// The category's name in the model description and in fmi2SetDebugLogging, as the C
-    /// string handed to the master's logger.
-    pub const fn c_name(self) -> &'static CStr {
+    /// The category's name in the model description and in fmi2SetDebugLogging.
+    pub const fn name(self) -> &'static str {
         match self {
-            LogCategory::StatusWarning => c"logStatusWarning",
-            LogCategory::StatusDiscard => c"logStatusDiscard",
-            LogCategory::StatusError => c"logStatusError",
-            LogCategory::StatusFatal => c"logStatusFatal",
-            LogCategory::Calls => c"logCalls",
-            LogCategory::Solver => c"logSolver",
+            LogCategory::StatusWarning => "logStatusWarning",
+            LogCategory::StatusDiscard => "logStatusDiscard",
+            LogCategory::StatusError => "logStatusError",
+            LogCategory::StatusFatal => "logStatusFatal",
+            LogCategory::Calls => "logCalls",
+            LogCategory::Solver => "logSolver",
         }
-    }
-
-    /// The category's name.
-    pub fn name(self) -> &'static str {
-        self.c_name().to_str().expect("category names are ASCII")
     }
 
     /// What the category holds.
@@ -70,7 +62,9 @@ impl LogCategory {
             LogCategory::StatusDiscard => "Messages of calls that return fmi2Discard",
             LogCategory::StatusError => "Messages of calls that return fmi2Error",
             LogCategory::StatusFatal => "Messages of calls that return fmi2Fatal",
-            LogCategory::Calls => "Every fmi2 call with its arguments (debug)",
+            LogCategory::Calls => {
+                "Every fmi2 call with its arguments (variables by name, values, times), and the values a getter returned (debug)"
+            }
             LogCategory::Solver => "Integrator statistics of every communication step (debug)",
         }
     }
@@ -104,11 +98,4 @@ impl LogCategory {
 pub trait LogSink {
     /// Delivers one message.
     fn log(&self, status: Status, category: LogCategory, message: &str);
-}
-
-/// A sink that drops every message.
-pub struct Silent;
-
-impl LogSink for Silent {
-    fn log(&self, _: Status, _: LogCategory, _: &str) {}
 }

@@ -297,11 +297,6 @@ impl Variable {
         v.domain = Domain::Count;
         v
     }
-
-    /// The value reference: the variable's position in [`VARIABLES`].
-    pub fn value_reference(&self) -> u32 {
-        VARIABLES.iter().position(|v| v == self).expect("variable is in the table") as u32
-    }
 }
 
 macro_rules! variables {
@@ -432,7 +427,7 @@ variables! {
     DragForceZ = Variable::output("particle.drag_force.z", Newton, Finite,
         "Drag force of the fluid on the particle at the current time, z component", DRAG_DEPENDS);
     /// particle.reynolds
-    Reynolds = Variable::output("particle.reynolds", One, Domain::Count,
+    Reynolds = Variable::output("particle.reynolds", One, Domain::NonNegative,
         "Particle Reynolds number rho_f*|v - u_f|*2r/mu_f at the current time", DRAG_DEPENDS);
     /// solver.steps
     SolverSteps = Variable::count("solver.steps",
@@ -463,7 +458,6 @@ mod tests {
         assert_eq!(Var::ALL.len(), VARIABLES.len());
         for (i, v) in Var::ALL.iter().enumerate() {
             assert_eq!(*v as usize, i);
-            assert_eq!(v.def().value_reference() as usize, i);
         }
         let mut names: Vec<_> = VARIABLES.iter().map(|v| v.name).collect();
         names.sort();

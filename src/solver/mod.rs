@@ -23,6 +23,7 @@ pub mod fixed_step;
 pub mod phi;
 pub mod stats;
 
+use crate::decimal::{Decimal, Decimals};
 use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
 
 #[cfg(test)]
@@ -216,19 +217,23 @@ impl std::fmt::Display for SolveError {
         match self {
             SolveError::NonFinite { time, state } => write!(
                 f,
-                "the state became non-finite {time:e} s into the step (last finite position {:?} m, velocity {:?} m/s)",
-                state.position.as_slice(),
-                state.velocity.as_slice()
+                "the state became non-finite {} s into the step (last finite position {} m, velocity {} m/s)",
+                Decimal(*time),
+                Decimals(state.position.as_slice()),
+                Decimals(state.velocity.as_slice())
             ),
             SolveError::StepSizeUnderflow { time, step } => {
-                write!(f, "step size {step:e} s too small {time:e} s into the step")
+                write!(f, "step size {} s too small {} s into the step", Decimal(*step), Decimal(*time))
             }
             SolveError::Unstable { time, step, limit } => write!(
                 f,
-                "solver.step = {step:e} s exceeds the method's stability limit {limit:e} s (c/(beta*(1+alpha)) at the slip {time:e} s into the step); use solver.step <= {limit:e} s, or 0 to let the method sub-step"
+                "solver.step = {} s exceeds the method's stability limit {limit} s (c/(beta*(1+alpha)) at the slip {} s into the step); use solver.step <= {limit} s, or 0 to let the method sub-step",
+                Decimal(*step),
+                Decimal(*time),
+                limit = Decimal(*limit)
             ),
             SolveError::TooManySteps { time, limit } => {
-                write!(f, "more than {limit} internal steps; stopped {time:e} s into the step")
+                write!(f, "more than {limit} internal steps; stopped {} s into the step", Decimal(*time))
             }
         }
     }
@@ -304,10 +309,10 @@ impl MethodKind {
                 "Exponential Euler with frozen drag coefficient (OpenFOAM analytical): 1st order, fixed step (solver.step), unconditionally stable"
             }
             MethodKind::VelocityVerlet => {
-                "Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h < 2/beta"
+                "Velocity Verlet with drag at the half-step velocity (LAMMPS nve/sphere + viscous/nonlinear): fixed step, stable for h < 2/(beta*(1+alpha))"
             }
-            MethodKind::ExplicitEuler => "Explicit Euler: 1st order, fixed step, stable for h < 2/beta",
-            MethodKind::Rk4 => "Classic Runge-Kutta: 4th order, fixed step, stable for h < 2.785/beta",
+            MethodKind::ExplicitEuler => "Explicit Euler: 1st order, fixed step, stable for h < 2/(beta*(1+alpha))",
+            MethodKind::Rk4 => "Classic Runge-Kutta: 4th order, fixed step, stable for h < 2.785/(beta*(1+alpha))",
             MethodKind::Dopri5 => "Dormand-Prince 5(4): error-controlled (solver.tolerance), explicit",
         }
     }
@@ -315,11 +320,6 @@ impl MethodKind {
     /// The method with enumeration value `value`.
     pub fn from_value(value: i64) -> Option<MethodKind> {
         MethodKind::ALL.into_iter().find(|m| *m as i64 == value)
-    }
-
-    /// The method named `name`.
-    pub fn from_name(name: &str) -> Option<MethodKind> {
-        MethodKind::ALL.into_iter().find(|m| m.name() == name)
     }
 
     /// Whether the method controls its error (and so uses the tolerance, not the step).

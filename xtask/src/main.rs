@@ -3,6 +3,7 @@
 //! ```text
 //! cargo xtask package [--plain]   build the library and write target/fmu/ParticleDrag.fmu
 //! cargo xtask description         rewrite the checked-in modelDescription/modelDescription.xml
+//! cargo xtask variables           print the README's variable table (Markdown)
 //! ```
 //!
 //! By default the library is built with cargo-zigbuild for `x86_64-unknown-linux-gnu.2.17`,
