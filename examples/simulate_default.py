@@ -93,15 +93,16 @@ def write_plot(path: pathlib.Path, result, v_terminal: np.ndarray) -> None:
     t = result["time"]
     fig, (ax_path, ax_v, ax_re) = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
 
-    ax_path.plot(result["particle.position.x"], result["particle.position.z"], color="tab:brown")
-    ax_path.plot(result["particle.position.x"][0], result["particle.position.z"][0], "o", color="tab:brown", label="start")
+    x, z = result["particle.position.x"], result["particle.position.z"]
+    ax_path.plot(x, z, color="tab:brown")
+    ax_path.plot(x[0], z[0], "o", color="tab:brown", label="start")
     ax_path.set_xlabel("x [m]")
     ax_path.set_ylabel("z [m]")
     ax_path.set_title("Path in the x-z plane")
     ax_path.grid(True, alpha=0.3)
     ax_path.legend()
 
-    for c, color in zip("xyz", ["tab:blue", "tab:green", "tab:red"]):
+    for c, color in zip("xyz", ["tab:blue", "tab:green", "tab:red"], strict=True):
         ax_v.plot(t, result[f"particle.velocity.{c}"], color=color, label=f"v{c}")
         ax_v.axhline(v_terminal["xyz".index(c)], color=color, ls=":", lw=1)
     ax_v.set_xlabel("time [s]")

@@ -26,10 +26,9 @@ import re
 import shutil
 from ctypes import byref
 
+import fmpy
 import numpy as np
 import pytest
-
-import fmpy
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException  # fmpy raises it for status > fmi2Warning
 from fmpy.fmi2 import (

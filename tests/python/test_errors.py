@@ -22,7 +22,7 @@ import pytest
 from fmpy.fmi1 import FMICallException  # the exception fmpy raises for status > fmi2Warning
 from fmpy.fmi2 import fmi2Error
 
-import reference as ref
+import particle_drag_reference as ref
 from conftest import LoggedSlave, numbers_in
 
 NAN, INF = math.nan, math.inf
@@ -223,7 +223,9 @@ def test_wrong_type_for_value_reference(slave, when):
     assert_error_state_then_recover(slave)
     slave.reset()
     _enter_state(slave, when)
-    expect_error(slave, lambda: slave.fmu.setBoolean([slave.vr["fluid.velocity.x"]], [True]), names=["fluid.velocity.x"])
+    expect_error(
+        slave, lambda: slave.fmu.setBoolean([slave.vr["fluid.velocity.x"]], [True]), names=["fluid.velocity.x"]
+    )
     assert_error_state_then_recover(slave)
 
 

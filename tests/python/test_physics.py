@@ -1,4 +1,4 @@
-"""The FMU's motion against the independent reference model (tests/python/reference.py).
+"""The FMU's motion against the independent reference model (python/particle_drag_reference).
 
 Every expected value is computed from the equations of motion -- by scipy's DOP853 at
 rtol = 1e-12, by a closed form, or by a brentq root -- never copied from an FMU run.
@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-import reference as ref
+import particle_drag_reference as ref
 
 SAND_IN_AIR = ref.Scene()  # the FMU's defaults: 100 um sand grain (r = 50 um) in air
 
@@ -303,7 +303,9 @@ def test_sinusoidal_fluid_velocity(simulate):
         return np.array([0.3 * np.cos(2 * np.pi * t), 0.0, 0.5 * np.sin(6 * np.pi * t)])
 
     table = np.array([u(t) for t in times])
-    signals = np.zeros(len(times), dtype=[("time", np.float64), ("fluid.velocity.x", np.float64), ("fluid.velocity.z", np.float64)])
+    signals = np.zeros(
+        len(times), dtype=[("time", np.float64), ("fluid.velocity.x", np.float64), ("fluid.velocity.z", np.float64)]
+    )
     signals["time"] = times
     signals["fluid.velocity.x"] = table[:, 0]
     signals["fluid.velocity.z"] = table[:, 2]
@@ -369,7 +371,9 @@ def test_drag_output_uses_the_current_inputs(simulate):
     (after the step [t_{k-1}, t_k]) must use the fluid velocity the master set for that step,
     u_f(t_{k-1}) (at t_0: u_f(t_0)), and the particle velocity output at t_k."""
     stop, dt, t_step = 0.5, 0.01, 0.25
-    signals = np.array(_step_signal(t_step, 0.0, 2.0, stop), dtype=[("time", np.float64), ("fluid.velocity.x", np.float64)])
+    signals = np.array(
+        _step_signal(t_step, 0.0, 2.0, stop), dtype=[("time", np.float64), ("fluid.velocity.x", np.float64)]
+    )
     scene = ref.Scene(gravity_enabled=True)
     traj = simulate(scene.start_values(), stop_time=stop, output_interval=dt, input=signals)
     times = ref.communication_grid(0.0, stop, dt)

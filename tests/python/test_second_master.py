@@ -7,14 +7,14 @@ implementation independent of fmpy's. Both masters hand the FMU the same start v
 same communication points, so the FMU must answer with the same numbers."""
 
 import numpy as np
-import pytest
 from fmpy import read_model_description, simulate_fmu
 
-libcosim = pytest.importorskip("libcosimpy")
-from libcosimpy.CosimExecution import CosimExecution  # noqa: E402
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level  # noqa: E402
-from libcosimpy.CosimObserver import CosimObserver  # noqa: E402
-from libcosimpy.CosimSlave import CosimLocalSlave  # noqa: E402
+# libcosimpy is a pinned requirement (requirements.txt): without it this module fails to import,
+# and pytest reports that as an error, never as a skip.
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
 
 OUTPUTS = [f"particle.{q}.{c}" for q in ("position", "velocity") for c in "xyz"]
 REALS = {"particle.radius": 100e-6, "particle.initial_velocity.x": 2.0, "particle.initial_velocity.z": 3.0}

@@ -1,7 +1,4 @@
-"""Independent reference model of the ParticleDrag FMU, in numpy/scipy only.
-
-Nothing here loads or calls the FMU: every expectation of the Python test-suite is computed
-from the equations below (or from closed forms), never from numbers the FMU produced.
+"""The physics of the reference model of the ParticleDrag FMU, and its closed forms.
 
 The model: one rigid sphere of radius r and density rho_p in a uniform fluid of velocity u_f,
 density rho_f and dynamic viscosity mu,
@@ -16,22 +13,15 @@ density rho_f and dynamic viscosity mu,
     F_body = m g                     with gravity only,
              m g (1 - rho_f/rho_p)   with gravity and buoyancy,
              0                       without gravity (buoyancy alone does nothing).
-
-Co-simulation semantics: the fluid inputs (velocity, density, viscosity) are held constant
-over each communication interval [t_k, t_{k+1}] at the value they have at its left end t_k,
-exactly as a master that sets the inputs and then calls fmi2DoStep(t_k, t_{k+1} - t_k). The
-reference therefore restarts the integration at every communication point with the new
-inputs.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 #: Schiller-Naumann coefficient and exponent.
@@ -182,11 +172,11 @@ class Scene:
 
 
 # ---------------------------------------------------------------------------------------------
-# DOP853 trajectory with piecewise-constant inputs
+# The ODE over one communication interval
 
 
-def _rhs_factory(scene: Scene, fluid: Fluid) -> Callable:
-    """The right-hand side of the 6-dimensional ODE y = (x, v) for one interval."""
+def rhs_factory(scene: Scene, fluid: Fluid) -> Callable:
+    """The right-hand side f(t, y) of the 6-dimensional ODE y = (x, v), with `fluid` held constant."""
     u = vec3(fluid.velocity)
     a_body = scene.body_acceleration(fluid.density)
     inv_m = 1.0 / scene.mass
@@ -201,63 +191,6 @@ def _rhs_factory(scene: Scene, fluid: Fluid) -> Callable:
         return np.concatenate((y[3:], dv))
 
     return rhs
-
-
-def communication_grid(start: float, stop: float, step: float) -> np.ndarray:
-    """The communication points of a fixed-step master: start + n*step, n = 0.. (as fmpy).
-
-    fmpy computes each point as ``start_time + (n_steps + 1) * output_interval``; this uses the
-    same floating-point expression so that inputs tabulated on the grid are sampled exactly.
-    """
-    n = int(round((stop - start) / step))
-    return start + np.arange(n + 1) * step
-
-
-def trajectory(
-    scene: Scene,
-    times: Sequence[float],
-    fluid_at: Callable[[float], Fluid] | None = None,
-    rtol: float = 1e-12,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Position and velocity at the communication points `times` (shape (N, 3) each).
-
-    Over [times[k], times[k+1]] the fluid is `fluid_at(times[k])` (default: the scene's constant
-    fluid), held constant, and the ODE is integrated with DOP853 at `rtol` and an absolute
-    tolerance far below it, restarting at every communication point.
-    """
-    times = np.asarray(times, dtype=float)
-    if fluid_at is None:
-        constant = scene.fluid
-        fluid_at = lambda _t: constant  # noqa: E731
-
-    x0, v0 = vec3(scene.initial_position), vec3(scene.initial_velocity)
-
-    # Absolute tolerances: 1e-16 of the velocity and displacement scales of the run (the
-    # largest of the initial, fluid and terminal-Stokes velocities), so that rtol governs.
-    fluids = [fluid_at(t) for t in times[:-1]]
-    v_scale = max(
-        [float(norm3(v0))]
-        + [float(norm3(vec3(f.velocity))) for f in fluids]
-        + [float(norm3(scene.body_acceleration(f.density))) * scene.tau(f.viscosity) for f in fluids]
-    )
-    duration = float(times[-1] - times[0]) if len(times) > 1 else 0.0
-    x_scale = max(float(norm3(x0)), v_scale * duration)
-    tiny = np.finfo(float).tiny
-    atol = np.array([max(1e-16 * x_scale, tiny)] * 3 + [max(1e-16 * v_scale, tiny)] * 3)
-
-    y = np.concatenate((x0, v0))
-    out = np.empty((len(times), 6))
-    out[0] = y
-    for k in range(len(times) - 1):
-        h = times[k + 1] - times[k]
-        rhs = _rhs_factory(scene, fluids[k])
-        # Integrate in local time [0, h]: the same interval as a doStep(t_k, h).
-        sol = solve_ivp(rhs, (0.0, h), y, method="DOP853", rtol=rtol, atol=atol)
-        if not sol.success:
-            raise RuntimeError(f"DOP853 failed on [{times[k]}, {times[k + 1]}]: {sol.message}")
-        y = sol.y[:, -1]
-        out[k + 1] = y
-    return out[:, :3], out[:, 3:]
 
 
 # ---------------------------------------------------------------------------------------------
