@@ -620,6 +620,7 @@ impl Instance {
             stop_time: self.stop_time,
             master_tolerance: self.master_tolerance,
             solver_next_step: self.solver.next_step(),
+            solver_carried_acceleration: self.solver.carried_acceleration().map(Into::into),
         }
     }
 
@@ -661,6 +662,18 @@ impl Instance {
         if !times_ok {
             return bad("non-finite or non-positive time, tolerance, step or derivative".into());
         }
+        if let Some(a) = s.solver_carried_acceleration {
+            if !a.iter().all(|c| c.is_finite()) {
+                return bad(format!("non-finite carried velocity-Verlet acceleration {} m/s2", Decimals(&a)));
+            }
+            let method = MethodKind::from_value(values[Var::SolverMethod as usize] as i64);
+            if method != Some(MethodKind::VelocityVerlet) {
+                return bad(format!(
+                    "a carried acceleration, but solver.method = {} carries none",
+                    method.map_or("?", MethodKind::name)
+                ));
+            }
+        }
         Ok((state, values))
     }
 
@@ -677,6 +690,7 @@ impl Instance {
         self.master_tolerance = s.master_tolerance;
         self.solver = self.configured_integrator();
         self.solver.set_next_step(s.solver_next_step);
+        self.solver.set_carried_acceleration(s.solver_carried_acceleration.map(Vec3::from));
         Ok(Status::Ok)
     }
 

@@ -16,7 +16,7 @@ use sha2::{Digest, Sha256};
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 1;
+pub const FORMAT_VERSION: u16 = 2;
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they
@@ -39,6 +39,10 @@ pub struct Snapshot {
     pub master_tolerance: Option<f64>,
     /// The integrator's next step size.
     pub solver_next_step: Option<f64>,
+    /// The acceleration velocity Verlet carries into its next step \[m/s²\] (the force at the
+    /// last half-step velocity over the mass); `None` before the first step and for every
+    /// other method. Added in format version 2.
+    pub solver_carried_acceleration: Option<[f64; 3]>,
 }
 
 fn checksum(bytes: &[u8]) -> [u8; CHECKSUM_LEN] {
@@ -127,6 +131,7 @@ mod tests {
             stop_time: Some(1.0),
             master_tolerance: None,
             solver_next_step: Some(0.003),
+            solver_carried_acceleration: Some([-9.5, -0.0, 5e-324]),
         }
     }
 
@@ -150,6 +155,135 @@ mod tests {
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(decode(&longer, "{g}").is_err());
+    }
+
+    #[test]
+    fn holds_the_carried_force_bit_for_bit() {
+        let bits = |a: Option<[f64; 3]>| a.map(|a| a.map(f64::to_bits));
+        let mut seen = Vec::new();
+        for carried in
+            [None, Some([-9.5, -0.0, 5e-324]), Some([0.0, 1e300, -0.1]), Some([0.1, 0.2, 0.30000000000000004])]
+        {
+            let s = Snapshot { solver_carried_acceleration: carried, ..sample() };
+            let bytes = encode(&s, "{g}");
+            assert_eq!(bits(decode(&bytes, "{g}").unwrap().solver_carried_acceleration), bits(carried));
+            assert!(!seen.contains(&bytes), "{carried:?} encodes like another carried force");
+            seen.push(bytes);
+        }
+    }
+
+    #[test]
+    fn refuses_the_previous_format_version() {
+        // Version-1 bytes had no carried force: re-stamped with version 1 and a valid checksum,
+        // the bytes must be refused for their version, not misread.
+        let mut bytes = encode(&sample(), "{g}");
+        bytes[MAGIC.len()..MAGIC.len() + 2].copy_from_slice(&(FORMAT_VERSION - 1).to_le_bytes());
+        let body = bytes.len() - CHECKSUM_LEN;
+        let sum = checksum(&bytes[..body]);
+        bytes[body..].copy_from_slice(&sum);
+        let err = decode(&bytes, "{g}").unwrap_err();
+        assert!(err.contains(&format!("format version {}", FORMAT_VERSION - 1)), "{err}");
+    }
+
+    mod instance_states {
+        //! The carried velocity-Verlet force through the instance's get/set/serialize path.
+        use super::super::*;
+        use crate::model::instance::Instance;
+        use crate::model::logging::{LogCategory, LogSink, Status};
+        use crate::model::variables::Var;
+        use crate::solver::MethodKind;
+
+        struct Quiet;
+        impl LogSink for Quiet {
+            fn log(&self, _: Status, _: LogCategory, _: &str) {}
+        }
+
+        /// A power of two, so that a communication step is exactly K internal steps.
+        const H: f64 = 1.0 / 4096.0;
+        const STEP: f64 = 16.0 * H;
+
+        /// An initialized instance: velocity Verlet with step H, a grain thrown into a slanted
+        /// updraft with gravity.
+        fn thrown_grain() -> Instance {
+            let mut i = Instance::new(crate::description::guid(), false, Box::new(Quiet));
+            i.setup_experiment(None, 0.0, None).unwrap();
+            i.enter_initialization_mode().unwrap();
+            i.set_integer(&[Var::SolverMethod as u32], &[MethodKind::VelocityVerlet as i32]).unwrap();
+            i.set_boolean(&[Var::GravityEnabled as u32], &[true]).unwrap();
+            let reals = [
+                (Var::SolverStep, H),
+                (Var::FluidVelocityX, 0.3),
+                (Var::FluidVelocityZ, 0.4),
+                (Var::InitialVelocityX, 1.0),
+                (Var::InitialVelocityY, 0.5),
+                (Var::InitialVelocityZ, -0.5),
+            ];
+            for (var, value) in reals {
+                i.set_real(&[var as u32], &[value]).unwrap();
+            }
+            i.exit_initialization_mode().unwrap();
+            i
+        }
+
+        /// Position and velocity bits after `n` more communication steps.
+        fn future(i: &mut Instance, n: usize) -> Vec<u64> {
+            let mut out = Vec::new();
+            for _ in 0..n {
+                let t = i.last_successful_time();
+                assert_eq!(i.do_step(t, STEP).unwrap(), Status::Ok);
+                let s = i.snapshot();
+                out.extend(s.values[Var::PositionX as usize..Var::VelocityZ as usize + 1].iter().map(|v| v.to_bits()));
+            }
+            out
+        }
+
+        #[test]
+        fn a_state_holds_the_carried_force_and_replays_a_bit_identical_future() {
+            let mut i = thrown_grain();
+            assert_eq!(i.snapshot().solver_carried_acceleration, None, "initialization starts fresh");
+            future(&mut i, 2);
+            let state = i.snapshot();
+            assert!(state.solver_carried_acceleration.is_some_and(|a| a.iter().all(|c| c.is_finite())));
+            let expected = future(&mut i, 3);
+            // The same instance, restored.
+            i.restore(&state).unwrap();
+            assert_eq!(future(&mut i, 3), expected);
+            // A fresh instance, from the bytes.
+            let bytes = encode(&state, crate::description::guid());
+            let mut fresh = Instance::new(crate::description::guid(), false, Box::new(Quiet));
+            fresh.restore(&decode(&bytes, crate::description::guid()).unwrap()).unwrap();
+            assert_eq!(future(&mut fresh, 3), expected);
+            // Without the carried force the future differs: the field is what makes it identical.
+            let mut forgotten = thrown_grain();
+            forgotten.restore(&Snapshot { solver_carried_acceleration: None, ..state.clone() }).unwrap();
+            assert_ne!(future(&mut forgotten, 3), expected);
+            // Reset starts fresh again.
+            i.reset().unwrap();
+            assert_eq!(i.snapshot().solver_carried_acceleration, None);
+        }
+
+        #[test]
+        fn a_non_finite_or_misplaced_carried_force_is_refused_and_changes_nothing() {
+            let mut i = thrown_grain();
+            future(&mut i, 1);
+            let good = i.snapshot();
+            let carried = good.solver_carried_acceleration.unwrap();
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut a = carried;
+                a[1] = bad;
+                let s = Snapshot { solver_carried_acceleration: Some(a), ..good.clone() };
+                let err = i.restore(&s).unwrap_err();
+                assert!(err.message.contains("carried"), "{}", err.message);
+                assert_eq!(i.snapshot(), good, "a refused state changed the instance");
+            }
+            // A carried force for a method that carries none.
+            let mut values = good.values.clone();
+            values[Var::SolverMethod as usize] = MethodKind::Rk4 as i64 as f64;
+            let s = Snapshot { values, ..good.clone() };
+            let err = i.restore(&s).unwrap_err();
+            assert!(err.message.contains("rk4"), "{}", err.message);
+            assert_eq!(i.snapshot(), good);
+        }
     }
 
     #[test]

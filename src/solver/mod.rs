@@ -352,7 +352,7 @@ impl Integrator {
     /// `kind` with relative `tolerance` (adaptive methods) or internal `step` (fixed-step
     /// methods; `None` = one step per communication step).
     pub fn new(kind: MethodKind, tolerance: f64, step: Option<f64>) -> Self {
-        let fixed = |scheme| Integrator::Fixed(FixedStep { scheme, step });
+        let fixed = |scheme| Integrator::Fixed(FixedStep::new(scheme, step));
         match kind {
             MethodKind::ExponentialRosenbrock => {
                 let scheme = if tolerance >= LOW_ORDER_TOLERANCE {
@@ -388,6 +388,26 @@ impl Integrator {
             Integrator::ExponentialRosenbrock(m) => m.next_step = h,
             Integrator::Dopri5(m) => m.next_step = h,
             Integrator::Fixed(_) => {}
+        }
+    }
+
+    /// The acceleration velocity Verlet carries into its next step ([`FixedStep::carried`]);
+    /// `None` for a fresh velocity Verlet and for every other method.
+    pub fn carried_acceleration(&self) -> Option<Vec3> {
+        match self {
+            Integrator::Fixed(m) => m.carried,
+            _ => None,
+        }
+    }
+
+    /// Restores the acceleration velocity Verlet carries into its next step (`None`: start
+    /// fresh, from the force at the initial velocity). The other methods carry none and
+    /// ignore it.
+    pub fn set_carried_acceleration(&mut self, a: Option<Vec3>) {
+        if let Integrator::Fixed(m) = self
+            && m.scheme == Scheme::VelocityVerlet
+        {
+            m.carried = a;
         }
     }
 }
