@@ -12,13 +12,13 @@
 
 use std::time::Instant;
 
-use particle_drag_fmu::physics::{BodyForces, Fluid, Particle, Vec3};
+use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, State};
 
 fn nanoseconds_per_step(kind: MethodKind, steps: usize) -> (f64, f64) {
     let particle = Particle { radius: 100e-6, density: 2650.0 };
     let fluid = Fluid { velocity: Vec3::new(0.0, 0.0, 1.0), density: 1.2, viscosity: 1.8e-5 };
-    let body = BodyForces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), buoyancy: true };
+    let body = Forces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), buoyancy: true, ..Forces::DRAG_ONLY };
     let mut integrator = Integrator::new(kind, 1e-9, None);
     let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 3.0) };
     let mut internal = 0;

@@ -16,7 +16,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use particle_drag_fmu::physics::{BodyForces, Fluid, Particle, Vec3};
+use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 use serde::Deserialize;
 
@@ -87,7 +87,7 @@ struct Outcome {
 /// Runs the scene once with `integrator`.
 fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)]) -> Outcome {
     let particle = Particle { radius: scene.particle.radius, density: scene.particle.density };
-    let body = BodyForces { gravity: scene.gravity.map(Vec3::from), buoyancy: scene.buoyancy };
+    let body = Forces { gravity: scene.gravity.map(Vec3::from), buoyancy: scene.buoyancy, ..Forces::DRAG_ONLY };
     let scale_x = reference.iter().map(|r| r.0.amax()).fold(f64::MIN_POSITIVE, f64::max);
     let scale_v = reference.iter().map(|r| r.1.amax()).fold(f64::MIN_POSITIVE, f64::max);
     let mut state =

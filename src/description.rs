@@ -1,4 +1,4 @@
-//! `modelDescription.xml`, generated from the variable table.
+//! `modelDescription.xml`, generated from a scene's variable layout.
 //!
 //! fmi-schema 0.8's own writer emits the FMI 2.0 elements in an order the XSD rejects (and
 //! empty `<InitialUnknowns/>`), so the XML is written here with quick-xml, in XSD order:
@@ -7,17 +7,19 @@
 //! and `fmpy validate` checks it against the standard.
 //!
 //! The GUID is a hash of the description itself (rendered with an empty GUID), so it is the
-//! same for every build of the same model and changes whenever a variable does.
+//! same for every build of the same scene and changes whenever a variable does; fmi2Instantiate
+//! rebuilds the description from the FMU's `resources/scene.toml` and refuses a GUID that differs.
 
 use std::io;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-use crate::MODEL_IDENTIFIER;
 use crate::model::LogCategory;
-use crate::model::variables::{BaseType, Causality, ENUMERATION_TYPE, Initial, Unit, VARIABLES, Variability, Variable};
+use crate::model::layout::{Layout, Variable};
+use crate::model::variables::{BaseType, Causality, ENUMERATION_TYPE, Initial, Variability};
+use crate::scene::Scene;
 use crate::solver::MethodKind;
 
 /// The `<CoSimulation>` capability flags. Each one is true only where the behaviour is
@@ -76,9 +78,9 @@ fn indices(deps: impl Iterator<Item = usize>) -> String {
 fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) -> io::Result<()> {
     let vr = vr.to_string();
     let mut e = w.create_element("ScalarVariable").with_attributes([
-        ("name", v.name),
+        ("name", v.name.as_str()),
         ("valueReference", vr.as_str()),
-        ("description", v.description),
+        ("description", v.description.as_str()),
         ("causality", causality(v.causality)),
         ("variability", variability(v.variability)),
     ]);
@@ -115,17 +117,17 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) -> io::Resul
     Ok(())
 }
 
-fn write_unknowns(w: &mut Writer<Vec<u8>>, tag: &str, inputs_only: bool) -> io::Result<()> {
+fn write_unknowns(w: &mut Writer<Vec<u8>>, layout: &Layout, tag: &str, inputs_only: bool) -> io::Result<()> {
     w.create_element(tag).write_inner_content(|w| {
-        for (i, v) in VARIABLES.iter().enumerate() {
+        for (i, v) in layout.variables.iter().enumerate() {
             if v.causality != Causality::Output {
                 continue;
             }
             let deps = v
                 .depends_on
                 .iter()
-                .filter(|d| !inputs_only || d.def().causality == Causality::Input)
-                .map(|d| *d as usize);
+                .filter(|&&d| !inputs_only || layout.variables[d as usize].causality == Causality::Input)
+                .map(|&d| d as usize);
             let index = (i + 1).to_string();
             w.create_element("Unknown")
                 .with_attributes([("index", index.as_str()), ("dependencies", indices(deps).as_str())])
@@ -136,17 +138,17 @@ fn write_unknowns(w: &mut Writer<Vec<u8>>, tag: &str, inputs_only: bool) -> io::
     Ok(())
 }
 
-/// Renders the description with `guid`.
-fn render(guid: &str) -> io::Result<String> {
+/// Renders the description of `layout` with `guid`.
+fn render(layout: &Layout, guid: &str) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.get_mut().extend_from_slice(b"<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let generation_tool = format!("particle-drag-fmu {}", env!("CARGO_PKG_VERSION"));
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", layout.name.as_str()),
             ("guid", guid),
-            ("description", "A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy"),
+            ("description", layout.description.as_str()),
             ("version", env!("CARGO_PKG_VERSION")),
             ("generationTool", generation_tool.as_str()),
             ("variableNamingConvention", "structured"),
@@ -154,11 +156,11 @@ fn render(guid: &str) -> io::Result<String> {
         ])
         .write_inner_content(|w| {
             w.create_element("CoSimulation")
-                .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+                .with_attribute(("modelIdentifier", layout.name.as_str()))
                 .with_attributes(CO_SIMULATION_FLAGS.iter().copied())
                 .write_empty()?;
             w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for unit in Unit::ALL {
+                for unit in layout.units() {
                     w.create_element("Unit").with_attribute(("name", unit.symbol())).write_inner_content(|w| {
                         let exps: Vec<(&str, String)> =
                             unit.base_exponents().iter().map(|(b, e)| (*b, e.to_string())).collect();
@@ -176,7 +178,11 @@ fn render(guid: &str) -> io::Result<String> {
                         for m in MethodKind::ALL {
                             let value = (m as u32).to_string();
                             w.create_element("Item")
-                                .with_attributes([("name", m.name()), ("value", value.as_str()), ("description", m.description())])
+                                .with_attributes([
+                                    ("name", m.name()),
+                                    ("value", value.as_str()),
+                                    ("description", m.description()),
+                                ])
                                 .write_empty()?;
                         }
                         Ok(())
@@ -195,14 +201,14 @@ fn render(guid: &str) -> io::Result<String> {
             })?;
             w.create_element("DefaultExperiment").with_attributes(DEFAULT_EXPERIMENT.iter().copied()).write_empty()?;
             w.create_element("ModelVariables").write_inner_content(|w| {
-                for (vr, v) in VARIABLES.iter().enumerate() {
+                for (vr, v) in layout.variables.iter().enumerate() {
                     write_variable(w, vr, v)?;
                 }
                 Ok(())
             })?;
             w.create_element("ModelStructure").write_inner_content(|w| {
-                write_unknowns(w, "Outputs", true)?;
-                write_unknowns(w, "InitialUnknowns", false)
+                write_unknowns(w, layout, "Outputs", true)?;
+                write_unknowns(w, layout, "InitialUnknowns", false)
             })?;
             Ok(())
         })?;
@@ -211,29 +217,48 @@ fn render(guid: &str) -> io::Result<String> {
     Ok(text)
 }
 
-struct Generated {
-    guid: String,
-    xml: String,
+/// A scene's model description and the GUID that is its hash.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Description {
+    /// The GUID: a content hash of the description, checked by fmi2Instantiate.
+    pub guid: String,
+    /// The complete `modelDescription.xml`.
+    pub xml: String,
 }
 
-fn generated() -> &'static Generated {
-    static CELL: OnceLock<Generated> = OnceLock::new();
-    CELL.get_or_init(|| {
-        let unsigned = render("").expect("writing to memory cannot fail");
+impl Description {
+    /// The description of `layout`.
+    pub fn of(layout: &Layout) -> Description {
+        let unsigned = render(layout, "").expect("writing to memory cannot fail");
         let digest = Sha256::digest(unsigned.as_bytes());
         let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
         let guid = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
-        let xml = render(&guid).expect("writing to memory cannot fail");
-        Generated { guid, xml }
+        let xml = render(layout, &guid).expect("writing to memory cannot fail");
+        Description { guid, xml }
+    }
+}
+
+/// The default scene's layout and description, built once.
+fn default() -> &'static (Arc<Layout>, Description) {
+    static CELL: OnceLock<(Arc<Layout>, Description)> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let layout = Layout::build(&Scene::default_scene()).expect("the default scene builds (a test checks it)");
+        let description = Description::of(&layout);
+        (Arc::new(layout), description)
     })
 }
 
-/// The GUID: a content hash of the model description, checked by fmi2Instantiate.
-pub fn guid() -> &'static str {
-    &generated().guid
+/// The default scene's variable layout.
+pub fn default_layout() -> &'static Arc<Layout> {
+    &default().0
 }
 
-/// The complete `modelDescription.xml`.
+/// The GUID of the default `ParticleDrag.fmu`.
+pub fn guid() -> &'static str {
+    &default().1.guid
+}
+
+/// The default `ParticleDrag.fmu`'s `modelDescription.xml`.
 pub fn model_description() -> &'static str {
-    &generated().xml
+    &default().1.xml
 }

@@ -1,8 +1,9 @@
-//! Human-readable documentation generated from the variable table: the README's variable
+//! Human-readable documentation generated from a scene's variable layout: the README's variable
 //! table and the FMU's `documentation/index.html`.
 
-use crate::description::guid;
-use crate::model::variables::{BaseType, Causality, VARIABLES, Variable};
+use crate::description::Description;
+use crate::model::layout::{Layout, Variable};
+use crate::model::variables::{BaseType, Causality};
 
 fn kind(v: &Variable) -> String {
     let causality = match v.causality {
@@ -29,11 +30,12 @@ fn unit(v: &Variable) -> &'static str {
     v.unit.map_or("", |u| u.symbol())
 }
 
-/// The variable table as Markdown, for the README (a test keeps the README's copy equal).
-pub fn variable_table_markdown() -> String {
+/// The variable table of `layout` as Markdown, for the README (a test keeps the README's copy
+/// of the default scene's table equal).
+pub fn variable_table_markdown(layout: &Layout) -> String {
     let mut out =
         String::from("| name | value reference | kind | unit | start | description |\n|---|---|---|---|---|---|\n");
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for (vr, v) in layout.variables.iter().enumerate() {
         out += &format!("| `{}` | {vr} | {} | {} | {} | {} |\n", v.name, kind(v), unit(v), start(v), v.description);
     }
     out
@@ -43,38 +45,39 @@ fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// `documentation/index.html` of the FMU: what it computes, its variables and its solver.
-pub fn index_html() -> String {
+/// `documentation/index.html` of the FMU of `layout`: what it computes, its variables and its
+/// solver.
+pub fn index_html(layout: &Layout, description: &Description) -> String {
     let mut rows = String::new();
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for (vr, v) in layout.variables.iter().enumerate() {
         rows += &format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(v.name),
+            escape(&v.name),
             kind(v),
             escape(unit(v)),
             start(v),
-            escape(v.description)
+            escape(&v.description)
         );
     }
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">
-<head><meta charset="utf-8"><title>ParticleDrag FMU</title>
+<head><meta charset="utf-8"><title>{name} FMU</title>
 <style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px}}</style>
 </head>
 <body>
-<h1>ParticleDrag</h1>
-<p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), version {version}: one rigid sphere moving
-through a uniform fluid under nonlinear Schiller&ndash;Naumann drag, as in the LAMMPS GRANULAR
-<code>fix viscous/nonlinear</code>.</p>
+<h1>{name}</h1>
+<p>FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), version {version}, built from a scene
+(<code>resources/scene.toml</code>): {summary}.</p>
 <h2>Physics</h2>
 <p>With the slip velocity w = v &minus; u<sub>f</sub> and Re = &rho;<sub>f</sub>&middot;|w|&middot;2r/&mu;<sub>f</sub>,
 the drag force is F = &minus;6&pi;&middot;&mu;<sub>f</sub>&middot;r&middot;(1 + 0.15&middot;Re<sup>0.687</sup>)&middot;w,
 which equals &minus;&frac12;&middot;C<sub>d</sub>&middot;&rho;<sub>f</sub>&middot;&pi;r&sup2;&middot;|w|&middot;w with
 C<sub>d</sub> = 24/Re&middot;(1 + 0.15&middot;Re<sup>0.687</sup>). The particle obeys dx/dt = v, m&middot;dv/dt = F + body forces.</p>
-<p>Defaults follow LAMMPS: the fluid is at rest and only drag acts. Gravity (m&middot;g) acts when
-<code>gravity.enabled</code> is true; buoyancy (&minus;&rho;<sub>f</sub>&middot;V&middot;g) when <code>buoyancy.enabled</code>
-is true as well. The fluid density and viscosity are held constant over each communication step, and so is
+<p>Defaults follow LAMMPS: the fluid is at rest and only drag acts. Every other effect acts only where
+the scene declares it: gravity (m&middot;g), buoyancy (&minus;&rho;<sub>f</sub>&middot;V&middot;g, with gravity),
+the pressure-gradient force and added mass; where the scene declares a switch, the effect acts while
+<code>gravity.enabled</code> (<code>buoyancy.enabled</code>) is true. The fluid density and viscosity are held constant over each communication step, and so is
 the fluid velocity unless the master gives its first time derivatives (fmi2SetRealInputDerivatives;
 <code>canInterpolateInputs</code>): then it varies linearly over the step. Setting a velocity value clears its
 derivative.</p>
@@ -101,7 +104,9 @@ reports the internal steps it took.</p>
 </body>
 </html>
 "#,
-        guid = guid(),
+        guid = description.guid,
+        name = escape(&layout.name),
+        summary = escape(&layout.description),
         methods = crate::solver::MethodKind::ALL
             .iter()
             .map(|m| format!("<li><code>{}</code> ({}): {}</li>\n", m.name(), *m as u32, escape(m.description())))

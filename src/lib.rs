@@ -25,6 +25,7 @@ pub mod docs;
 pub mod fmi2;
 pub mod model;
 pub mod physics;
+pub mod scene;
 pub mod solver;
 
 /// The FMI model identifier: the name of the shared library inside the `.fmu`.

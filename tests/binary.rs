@@ -85,7 +85,15 @@ fn archive_has_the_standard_layout() {
     let zip = archive();
     let mut names: Vec<&str> = zip.file_names().collect();
     names.sort();
-    assert_eq!(names, ["binaries/linux64/ParticleDrag.so", "documentation/index.html", "modelDescription.xml"]);
+    assert_eq!(
+        names,
+        [
+            "binaries/linux64/ParticleDrag.so",
+            "documentation/index.html",
+            "modelDescription.xml",
+            "resources/scene.toml"
+        ]
+    );
 }
 
 #[test]
@@ -150,7 +158,7 @@ fn packaged_documentation_describes_every_variable_and_method() {
     let mut zip = archive();
     let mut html = String::new();
     zip.by_name("documentation/index.html").unwrap().read_to_string(&mut html).unwrap();
-    for v in particle_drag_fmu::model::VARIABLES {
+    for v in &particle_drag_fmu::description::default_layout().variables {
         assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} missing", v.name);
     }
     for m in particle_drag_fmu::solver::MethodKind::ALL {

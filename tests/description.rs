@@ -1,36 +1,69 @@
-//! The generated modelDescription.xml: typed round trip through fmi-schema, the checked-in
-//! copy, the README's variable table and the GUID.
+//! The generated model descriptions of the default scene and of every example scene: typed round
+//! trip through fmi-schema, the checked-in copies, the README's variable table and the GUID.
+
+use std::path::{Path, PathBuf};
 
 use fmi_schema::fmi2::{self as schema, Fmi2ModelDescription, ScalarVariableElement};
-use particle_drag_fmu::description::{CO_SIMULATION_FLAGS, guid, model_description};
+use particle_drag_fmu::description::{CO_SIMULATION_FLAGS, Description, default_layout, guid, model_description};
 use particle_drag_fmu::docs::variable_table_markdown;
 use particle_drag_fmu::model::LogCategory;
-use particle_drag_fmu::model::variables::{BaseType, Causality, Initial, Unit, VARIABLES, Variability};
-
-fn parsed() -> Fmi2ModelDescription {
-    fmi_schema::deserialize(model_description()).expect("fmi-schema parses the generated description")
-}
+use particle_drag_fmu::model::layout::Layout;
+use particle_drag_fmu::model::variables::{BaseType, Causality, Initial, Variability};
+use particle_drag_fmu::scene::Scene;
 
 fn root_file(name: &str) -> String {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(name);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(name);
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// Every example scene with its layout and description.
+fn scenes() -> Vec<(PathBuf, Layout, Description)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 5, "{files:?}");
+    files
+        .into_iter()
+        .map(|path| {
+            let text = std::fs::read_to_string(&path).unwrap();
+            let scene = Scene::parse(&path.display().to_string(), &text).unwrap_or_else(|e| panic!("{e}"));
+            let layout = Layout::build(&scene).unwrap_or_else(|e| panic!("{e}"));
+            let description = Description::of(&layout);
+            (path, layout, description)
+        })
+        .collect()
+}
+
+fn parsed(description: &Description) -> Fmi2ModelDescription {
+    fmi_schema::deserialize(&description.xml).expect("fmi-schema parses the generated description")
+}
+
 #[test]
-fn parses_back_to_the_variable_table() {
-    let md = parsed();
+fn every_scene_parses_back_to_its_variable_layout() {
+    for (path, layout, description) in scenes() {
+        round_trip(&path, &layout, &description);
+    }
+}
+
+fn round_trip(path: &Path, layout: &Layout, description: &Description) {
+    let md = parsed(description);
     assert_eq!(md.fmi_version, "2.0");
-    assert_eq!(md.guid, guid());
+    assert_eq!(md.guid, description.guid);
+    assert_eq!(md.model_name, layout.name, "{}", path.display());
     let cs = md.co_simulation.as_ref().expect("a CoSimulation element");
-    assert_eq!(cs.model_identifier, particle_drag_fmu::MODEL_IDENTIFIER);
+    assert_eq!(cs.model_identifier, layout.name);
     assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
     assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
     assert_eq!(cs.can_serialize_fmu_state, Some(true));
-    assert_eq!(md.model_variables.variables.len(), VARIABLES.len());
-    for (vr, (sv, v)) in md.model_variables.variables.iter().zip(VARIABLES).enumerate() {
+    assert_eq!(md.model_variables.variables.len(), layout.variables.len());
+    for (vr, (sv, v)) in md.model_variables.variables.iter().zip(&layout.variables).enumerate() {
         assert_eq!(sv.name, v.name);
         assert_eq!(sv.value_reference as usize, vr, "{}", v.name);
-        assert_eq!(sv.description.as_deref(), Some(v.description));
+        assert_eq!(sv.description.as_deref(), Some(v.description.as_str()));
         let causality = match v.causality {
             Causality::Parameter => schema::Causality::Parameter,
             Causality::Input => schema::Causality::Input,
@@ -64,23 +97,30 @@ fn parses_back_to_the_variable_table() {
 }
 
 #[test]
-fn model_structure_lists_every_output_with_its_dependencies() {
-    let md = parsed();
+fn every_scene_lists_every_output_with_its_dependencies() {
+    for (_, layout, description) in scenes() {
+        model_structure(&layout, &description);
+    }
+}
+
+fn model_structure(layout: &Layout, description: &Description) {
+    let variables = &layout.variables;
+    let md = parsed(description);
     let outputs: Vec<usize> =
-        VARIABLES.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
+        variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     let listed: Vec<usize> = md.model_structure.outputs.unknowns.iter().map(|u| u.index as usize).collect();
     assert_eq!(listed, outputs);
     let initial: Vec<usize> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index as usize).collect();
     assert_eq!(initial, outputs);
     for u in &md.model_structure.outputs.unknowns {
-        let v = &VARIABLES[u.index as usize - 1];
+        let v = &variables[u.index as usize - 1];
         for d in &u.dependencies {
-            assert_eq!(VARIABLES[*d as usize - 1].causality, Causality::Input, "{} depends on a non-input", v.name);
+            assert_eq!(variables[*d as usize - 1].causality, Causality::Input, "{} depends on a non-input", v.name);
         }
     }
     for u in &md.model_structure.initial_unknowns.unknowns {
-        let v = &VARIABLES[u.index as usize - 1];
-        let want: std::collections::BTreeSet<u32> = v.depends_on.iter().map(|d| *d as u32 + 1).collect();
+        let v = &variables[u.index as usize - 1];
+        let want: std::collections::BTreeSet<u32> = v.depends_on.iter().map(|d| *d + 1).collect();
         let got: std::collections::BTreeSet<u32> = u.dependencies.iter().copied().collect();
         assert_eq!(got, want, "{}", v.name);
     }
@@ -88,11 +128,19 @@ fn model_structure_lists_every_output_with_its_dependencies() {
 
 #[test]
 fn units_and_log_categories_are_declared() {
-    let md = parsed();
+    for (path, layout, description) in scenes() {
+        let md = parsed(&description);
+        let units = &md.unit_definitions.as_ref().expect("UnitDefinitions").units;
+        let names: Vec<_> = units.iter().map(|u| u.name.as_str()).collect();
+        let want: Vec<_> = layout.units().iter().map(|u| u.symbol()).collect();
+        assert_eq!(names, want, "{}", path.display());
+        // Every unit a variable uses is defined, and no other.
+        for v in &layout.variables {
+            assert!(v.unit.is_none_or(|u| names.contains(&u.symbol())), "{}", v.name);
+        }
+    }
+    let md = parsed(&Description::of(default_layout()));
     let units = &md.unit_definitions.as_ref().expect("UnitDefinitions").units;
-    let names: Vec<_> = units.iter().map(|u| u.name.as_str()).collect();
-    let want: Vec<_> = Unit::ALL.iter().map(|u| u.symbol()).collect();
-    assert_eq!(names, want);
     let newton = units.iter().find(|u| u.name == "N").and_then(|u| u.base_unit.as_ref()).expect("N has a BaseUnit");
     assert_eq!((newton.kg, newton.m, newton.s), (Some(1), Some(1), Some(-2)));
     let categories: Vec<_> =
@@ -103,7 +151,12 @@ fn units_and_log_categories_are_declared() {
 
 #[test]
 fn elements_are_in_the_order_of_the_fmi2_xsd() {
-    let xml = model_description();
+    for (_, _, description) in scenes() {
+        xsd_order(&description.xml);
+    }
+}
+
+fn xsd_order(xml: &str) {
     let order = [
         "<CoSimulation",
         "<UnitDefinitions>",
@@ -123,31 +176,79 @@ fn elements_are_in_the_order_of_the_fmi2_xsd() {
 }
 
 #[test]
-fn checked_in_copy_equals_the_generated_description() {
+fn checked_in_copies_equal_the_generated_descriptions() {
     assert_eq!(
         root_file("modelDescription/modelDescription.xml"),
         model_description(),
         "modelDescription/modelDescription.xml is stale: run `cargo xtask description`"
     );
+    for (path, layout, description) in scenes() {
+        let file = if layout.name == "ParticleDrag" {
+            "modelDescription/modelDescription.xml".to_string()
+        } else {
+            format!("modelDescription/{}.xml", layout.name)
+        };
+        assert_eq!(
+            root_file(&file),
+            description.xml,
+            "{file} is stale for {}: run `cargo xtask description`",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn the_default_scene_gives_the_description_the_fmu_had_before_scenes() {
+    // tests/fixtures/ParticleDrag-before-scenes.xml is modelDescription.xml as the last build
+    // before scenes wrote it. Existing users' scripts and system files depend on its names, value
+    // references, types, units, start values and structure; only the GUID (a hash of the text)
+    // and the crate version in generationTool may change.
+    let normalise = |xml: &str| {
+        xml.lines()
+            .map(|line| {
+                let line = strip_attribute(line, "guid");
+                strip_attribute(&line, "generationTool")
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(normalise(model_description()), normalise(&root_file("tests/fixtures/ParticleDrag-before-scenes.xml")));
+}
+
+/// `line` without the attribute `name="…"`.
+fn strip_attribute(line: &str, name: &str) -> String {
+    let key = format!(" {name}=\"");
+    match line.find(&key) {
+        None => line.to_string(),
+        Some(start) => {
+            let end = line[start + key.len()..].find('"').expect("a closing quote") + start + key.len() + 1;
+            format!("{}{}", &line[..start], &line[end..])
+        }
+    }
 }
 
 #[test]
 fn readme_variable_table_equals_the_generated_one() {
     assert!(
-        root_file("README.md").contains(&variable_table_markdown()),
+        root_file("README.md").contains(&variable_table_markdown(default_layout())),
         "README.md's variable table is stale: paste the output of `cargo xtask variables`"
     );
 }
 
 #[test]
 fn guid_is_a_content_hash() {
-    let g = guid();
-    assert_eq!(g.len(), 38);
-    assert!(g.starts_with('{') && g.ends_with('}'));
-    // The GUID is the hash of the description rendered without it: recompute it here.
-    let unsigned = model_description().replacen(g, "", 1);
-    use sha2::Digest;
-    let digest = sha2::Sha256::digest(unsigned.as_bytes());
-    let hex: String = digest[..4].iter().map(|b| format!("{b:02x}")).collect();
-    assert_eq!(&g[1..9], hex);
+    assert_eq!(guid(), Description::of(default_layout()).guid);
+    let mut seen = std::collections::BTreeSet::new();
+    for (path, _, description) in scenes() {
+        let g = &description.guid;
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        // The GUID is the hash of the description rendered without it: recompute it here.
+        let unsigned = description.xml.replacen(g.as_str(), "", 1);
+        use sha2::Digest;
+        let digest = sha2::Sha256::digest(unsigned.as_bytes());
+        let hex: String = digest[..4].iter().map(|b| format!("{b:02x}")).collect();
+        assert_eq!(&g[1..9], hex, "{}", path.display());
+        assert!(seen.insert(g.clone()), "{} shares its GUID with another scene", path.display());
+    }
 }

@@ -6,9 +6,8 @@ mod support;
 
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
-use particle_drag_fmu::model::Var;
 use particle_drag_fmu::model::instance::INJECTED_FAULT_STEP;
-use support::{ERROR, Fmu, OK, messages};
+use support::{ERROR, Fmu, OK, Var, messages};
 
 #[test]
 fn a_panic_becomes_fatal_and_leaves_only_free() {
@@ -25,6 +24,6 @@ fn a_panic_becomes_fatal_and_leaves_only_free() {
     assert_eq!(fmu.step(0.01, 0.01), ERROR);
     assert_eq!(unsafe { fmi2Reset(fmu.c) }, ERROR);
     let mut v = 0.0;
-    assert_eq!(unsafe { fmi2GetReal(fmu.c, &(Var::PositionX as u32), 1, &mut v) }, ERROR);
+    assert_eq!(unsafe { fmi2GetReal(fmu.c, &Var::PositionX.vr(), 1, &mut v) }, ERROR);
     // Drop frees the instance: that must still work.
 }

@@ -4,8 +4,7 @@ mod support;
 
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
-use particle_drag_fmu::model::Var;
-use support::{ERROR, Fmu, OK, messages};
+use support::{ERROR, Fmu, OK, Var, messages};
 
 #[test]
 fn a_state_taken_mid_run_replays_the_same_future_bit_for_bit() {
@@ -128,7 +127,7 @@ fn input_derivatives_make_the_fluid_velocity_vary_linearly_over_a_step() {
     fmu.initialise();
     // u_f,x(t) = 0.5 + 4·t over one 0.1 s step, given as value + derivative at t = 0.
     assert_eq!(fmu.set(Var::FluidVelocityX, 0.5), OK);
-    let vr = Var::FluidVelocityX as u32;
+    let vr = Var::FluidVelocityX.vr();
     assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &1, &4.0) }, OK);
     assert_eq!(fmu.step(0.0, 0.1), OK);
     let want = rk4_reference(80e-6, [2.0, 0.0, 1.0], 0.5, 4.0, 0.1);
@@ -150,7 +149,7 @@ fn an_input_derivative_of_an_output_is_refused() {
     // Error state alone, which would prove nothing about outputs.
     let fmu = Fmu::new("state-output-derivative");
     fmu.initialise();
-    let vr = Var::PositionX as u32;
+    let vr = Var::PositionX.vr();
     assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &1, &1.0) }, ERROR);
     let log = messages("state-output-derivative");
     assert!(log.iter().any(|m| m.contains("particle.position.x is not an input")), "{log:?}");
@@ -161,7 +160,7 @@ fn output_derivatives_are_the_time_derivatives_of_the_outputs() {
     let fmu = Fmu::new("state");
     fmu.initialise();
     fmu.run(0.0, 3);
-    let vrs = [Var::PositionX as u32, Var::VelocityZ as u32, Var::Reynolds as u32];
+    let vrs = [Var::PositionX.vr(), Var::VelocityZ.vr(), Var::Reynolds.vr()];
     let orders = [1, 1, 1];
     let mut d = [0.0; 3];
     assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, vrs.as_ptr(), 3, orders.as_ptr(), d.as_mut_ptr()) }, OK);

@@ -7,9 +7,8 @@ mod support;
 use common::{Case, G0};
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
-use particle_drag_fmu::model::Var;
 use particle_drag_fmu::solver::MethodKind;
-use support::{Fmu, OK};
+use support::{Fmu, OK, Var};
 
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 

@@ -6,8 +6,7 @@ mod support;
 use std::ffi::CString;
 
 use particle_drag_fmu::fmi2::*;
-use particle_drag_fmu::model::Var;
-use support::{ERROR, Fmu, OK, messages};
+use support::{ERROR, Fmu, OK, Var, messages};
 
 fn set_logging(fmu: &Fmu, on: bool, categories: &[&str]) -> u32 {
     let names: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();

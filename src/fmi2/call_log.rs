@@ -9,18 +9,18 @@
 use std::fmt::Display;
 
 use crate::decimal::Decimal;
-use crate::model::Var;
+use crate::model::layout::Layout;
 
 /// The name of value reference `vr`, or `vr N (unknown)`.
-fn name(vr: u32) -> String {
-    Var::from_vr(vr).map_or_else(|| format!("vr {vr} (unknown)"), |v| v.def().name.to_string())
+fn name(layout: &Layout, vr: u32) -> String {
+    layout.variable(vr).map_or_else(|| format!("vr {vr} (unknown)"), |v| v.name.clone())
 }
 
 /// `d(name)/dt`, or `d^k(name)/dt^k` for order k ≠ 1.
-fn derivative(order: i32, vr: u32) -> String {
+fn derivative(layout: &Layout, order: i32, vr: u32) -> String {
     match order {
-        1 => format!("d({})/dt", name(vr)),
-        k => format!("d^{k}({})/dt^{k}", name(vr)),
+        1 => format!("d({})/dt", name(layout, vr)),
+        k => format!("d^{k}({})/dt^{k}", name(layout, vr)),
     }
 }
 
@@ -43,10 +43,10 @@ pub(super) unsafe fn elements<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]>
 ///
 /// # Safety
 /// When not NULL, `vr` must point to `n` valid elements.
-pub(super) unsafe fn names(vr: *const u32, n: usize) -> String {
+pub(super) unsafe fn names(layout: &Layout, vr: *const u32, n: usize) -> String {
     match unsafe { elements(vr, n) } {
         None => "vr = NULL".to_string(),
-        Some(vrs) => vrs.iter().map(|&v| name(v)).collect::<Vec<_>>().join(", "),
+        Some(vrs) => vrs.iter().map(|&v| name(layout, v)).collect::<Vec<_>>().join(", "),
     }
 }
 
@@ -55,17 +55,21 @@ pub(super) unsafe fn names(vr: *const u32, n: usize) -> String {
 /// # Safety
 /// When not NULL, `vr` and `value` must point to `n` valid elements.
 pub(super) unsafe fn assignments<T: Copy, D: Display>(
+    layout: &Layout,
     vr: *const u32,
     value: *const T,
     n: usize,
     show: impl Fn(T) -> D,
 ) -> String {
     match unsafe { (elements(vr, n), elements(value, n)) } {
-        (Some(vrs), Some(values)) => {
-            vrs.iter().zip(values).map(|(&v, &x)| format!("{} = {}", name(v), show(x))).collect::<Vec<_>>().join(", ")
-        }
+        (Some(vrs), Some(values)) => vrs
+            .iter()
+            .zip(values)
+            .map(|(&v, &x)| format!("{} = {}", name(layout, v), show(x)))
+            .collect::<Vec<_>>()
+            .join(", "),
         (None, _) => "vr = NULL".to_string(),
-        (Some(_), None) => format!("{}, value = NULL", unsafe { names(vr, n) }),
+        (Some(_), None) => format!("{}, value = NULL", unsafe { names(layout, vr, n) }),
     }
 }
 
@@ -73,16 +77,22 @@ pub(super) unsafe fn assignments<T: Copy, D: Display>(
 ///
 /// # Safety
 /// When not NULL, `vr`, `order` and `value` must point to `n` valid elements.
-pub(super) unsafe fn derivatives(vr: *const u32, order: *const i32, value: *const f64, n: usize) -> String {
+pub(super) unsafe fn derivatives(
+    layout: &Layout,
+    vr: *const u32,
+    order: *const i32,
+    value: *const f64,
+    n: usize,
+) -> String {
     match unsafe { (elements(vr, n), elements(order, n), elements(value, n)) } {
         (Some(vrs), Some(orders), Some(values)) => vrs
             .iter()
             .zip(orders)
             .zip(values)
-            .map(|((&v, &k), &x)| format!("{} = {}", derivative(k, v), Decimal(x)))
+            .map(|((&v, &k), &x)| format!("{} = {}", derivative(layout, k, v), Decimal(x)))
             .collect::<Vec<_>>()
             .join(", "),
-        _ => format!("{}, order or value = NULL", unsafe { names(vr, n) }),
+        _ => format!("{}, order or value = NULL", unsafe { names(layout, vr, n) }),
     }
 }
 
@@ -90,12 +100,12 @@ pub(super) unsafe fn derivatives(vr: *const u32, order: *const i32, value: *cons
 ///
 /// # Safety
 /// When not NULL, `vr` and `order` must point to `n` valid elements.
-pub(super) unsafe fn derivative_names(vr: *const u32, order: *const i32, n: usize) -> String {
+pub(super) unsafe fn derivative_names(layout: &Layout, vr: *const u32, order: *const i32, n: usize) -> String {
     match unsafe { (elements(vr, n), elements(order, n)) } {
         (Some(vrs), Some(orders)) => {
-            vrs.iter().zip(orders).map(|(&v, &k)| derivative(k, v)).collect::<Vec<_>>().join(", ")
+            vrs.iter().zip(orders).map(|(&v, &k)| derivative(layout, k, v)).collect::<Vec<_>>().join(", ")
         }
-        _ => format!("{}, order = NULL", unsafe { names(vr, n) }),
+        _ => format!("{}, order = NULL", unsafe { names(layout, vr, n) }),
     }
 }
 
@@ -105,16 +115,18 @@ mod tests {
 
     #[test]
     fn names_values_and_null_arrays() {
-        let vrs = [Var::ParticleRadius as u32, 9999];
+        let l = crate::description::default_layout();
+        let radius = l.find("particle.radius").unwrap();
+        let vrs = [radius, 9999];
         let values = [5e-5, -1.0];
-        let text = unsafe { assignments(vrs.as_ptr(), values.as_ptr(), 2, Decimal) };
+        let text = unsafe { assignments(l, vrs.as_ptr(), values.as_ptr(), 2, Decimal) };
         assert_eq!(text, "particle.radius = 5e-5, vr 9999 (unknown) = -1");
-        assert_eq!(unsafe { names(std::ptr::null(), 3) }, "vr = NULL");
-        assert_eq!(unsafe { names(std::ptr::null(), 0) }, "");
-        let text = unsafe { assignments(vrs.as_ptr(), std::ptr::null::<f64>(), 2, Decimal) };
+        assert_eq!(unsafe { names(l, std::ptr::null(), 3) }, "vr = NULL");
+        assert_eq!(unsafe { names(l, std::ptr::null(), 0) }, "");
+        let text = unsafe { assignments(l, vrs.as_ptr(), std::ptr::null::<f64>(), 2, Decimal) };
         assert_eq!(text, "particle.radius, vr 9999 (unknown), value = NULL");
-        let vr = Var::FluidVelocityX as u32;
-        assert_eq!(unsafe { derivatives(&vr, &1, &4.0, 1) }, "d(fluid.velocity.x)/dt = 4");
-        assert_eq!(unsafe { derivative_names(&vr, &2, 1) }, "d^2(fluid.velocity.x)/dt^2");
+        let vr = l.find("fluid.velocity.x").unwrap();
+        assert_eq!(unsafe { derivatives(l, &vr, &1, &4.0, 1) }, "d(fluid.velocity.x)/dt = 4");
+        assert_eq!(unsafe { derivative_names(l, &vr, &2, 1) }, "d^2(fluid.velocity.x)/dt^2");
     }
 }

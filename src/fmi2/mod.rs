@@ -10,14 +10,17 @@
 
 mod call_log;
 mod logger;
+pub mod resources;
 
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
 
 use fmi_sys::fmi2::*;
 
 use crate::decimal::Decimal;
-use crate::description;
+use crate::description::{self, Description};
+use crate::model::layout::Layout;
 use crate::model::{Call, CallResult, Failure, Instance, LogCategory, LogSink, Status};
 
 use logger::CallbackLogger;
@@ -48,7 +51,7 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 unsafe fn guard(
     c: fmi2Component,
     call: Call,
-    args: impl FnOnce() -> String,
+    args: impl FnOnce(&Layout) -> String,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
     let Some(ptr) = std::ptr::NonNull::new(c as *mut Instance) else {
@@ -108,8 +111,8 @@ fn out<'a, T>(ptr: *mut T, what: &str) -> CallResult<&'a mut T> {
 }
 
 /// Logs, under logCalls, what a getter hands back to the master.
-fn log_returned(m: &Instance, call: Call, text: impl FnOnce() -> String) {
-    m.log(Status::Ok, LogCategory::Calls, || format!("{} returned {}", call.name(), text()));
+fn log_returned(m: &Instance, call: Call, text: impl FnOnce(&Layout) -> String) {
+    m.log(Status::Ok, LogCategory::Calls, || format!("{} returned {}", call.name(), text(m.layout())));
 }
 
 /// The `fmi2StatusKind` argument of a status query, by name.
@@ -154,15 +157,6 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// Checks `fmuResourceLocation`: NULL (no resources needed) or a `file:` URI.
-fn check_resource_location(location: Option<&str>) -> Result<(), String> {
-    match location {
-        None => Ok(()),
-        Some(uri) if uri.len() >= 5 && uri[..5].eq_ignore_ascii_case("file:") => Ok(()),
-        Some(uri) => Err(format!("fmuResourceLocation \"{uri}\" is not a file: URI")),
-    }
-}
-
 /// fmi2Instantiate: a Co-Simulation instance, or NULL (after logging why).
 ///
 /// # Safety
@@ -198,18 +192,34 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmuType != fmi2Type_fmi2CoSimulation {
             return refuse(format!("fmuType = {fmuType}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"));
         }
-        let guid = text(fmuGUID);
-        if guid.as_deref() != Some(description::guid()) {
+        // The scene: the FMU's resources/scene.toml, or the default scene when the master gives
+        // no resource location (then only the default FMU's GUID is accepted below).
+        let (layout, expected) = match text(fmuResourceLocation) {
+            None => (Arc::clone(description::default_layout()), description::guid().to_string()),
+            Some(uri) => match resources::read_scene(&uri)
+                .and_then(|scene| Layout::build(&scene).map_err(resources::ResourceError::Scene))
+            {
+                Ok(layout) => {
+                    let guid = Description::of(&layout).guid;
+                    (Arc::new(layout), guid)
+                }
+                Err(e) => return refuse(format!("fmuResourceLocation \"{uri}\": {e}")),
+            },
+        };
+        let given = text(fmuGUID);
+        if given.as_deref() != Some(expected.as_str()) {
             return refuse(format!(
-                "fmuGUID {:?} does not match this binary's {}",
-                guid.unwrap_or_else(|| "NULL".into()),
-                description::guid()
+                "fmuGUID {:?} does not match {expected}, the GUID of {}: the FMU's modelDescription.xml and its \
+                 scene disagree, or the GUID belongs to another FMU",
+                given.unwrap_or_else(|| "NULL".into()),
+                if fmuResourceLocation.is_null() {
+                    "the default scene (no fmuResourceLocation given)".to_string()
+                } else {
+                    format!("the scene {} in resources/scene.toml", layout.name)
+                }
             ));
         }
-        if let Err(message) = check_resource_location(text(fmuResourceLocation).as_deref()) {
-            return refuse(message);
-        }
-        let instance = Instance::new(description::guid(), loggingOn != 0, Box::new(sink));
+        let instance = Instance::new(layout, expected, loggingOn != 0, Box::new(sink));
         instance.log(Status::Ok, LogCategory::Calls, || format!("fmi2Instantiate(\"{name}\")"));
         Some(Box::into_raw(Box::new(instance)) as fmi2Component)
     }));
@@ -225,7 +235,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if c.is_null() {
         return;
     }
-    unsafe { guard(c, Call::FreeInstance, String::new, |_| Ok(Status::Ok)) };
+    unsafe { guard(c, Call::FreeInstance, |_| String::new(), |_| Ok(Status::Ok)) };
     // SAFETY: `c` came from Box::into_raw in fmi2Instantiate.
     let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
 }
@@ -242,7 +252,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        let args = || {
+        let args = |_: &Layout| {
             let names = match call_log::elements(categories, nCategories) {
                 None => "NULL".to_string(),
                 Some(ps) => ps
@@ -285,7 +295,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        let args = || {
+        let args = |_: &Layout| {
             let optional = |defined: fmi2Boolean, x: f64, unit: &str| {
                 if defined != 0 { format!("{}{unit}", Decimal(x)) } else { "undefined".to_string() }
             };
@@ -312,7 +322,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::EnterInitializationMode, String::new, Instance::enter_initialization_mode) }
+    unsafe { guard(c, Call::EnterInitializationMode, |_| String::new(), Instance::enter_initialization_mode) }
 }
 
 /// fmi2ExitInitializationMode.
@@ -321,7 +331,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::ExitInitializationMode, String::new, Instance::exit_initialization_mode) }
+    unsafe { guard(c, Call::ExitInitializationMode, |_| String::new(), Instance::exit_initialization_mode) }
 }
 
 /// fmi2Terminate.
@@ -330,7 +340,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::Terminate, String::new, Instance::terminate) }
+    unsafe { guard(c, Call::Terminate, |_| String::new(), Instance::terminate) }
 }
 
 /// fmi2Reset.
@@ -339,7 +349,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 /// `c` must be a live instance.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    unsafe { guard(c, Call::Reset, String::new, Instance::reset) }
+    unsafe { guard(c, Call::Reset, |_| String::new(), Instance::reset) }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -360,10 +370,10 @@ pub unsafe extern "C" fn fmi2GetReal(
         guard(
             c,
             Call::GetReal,
-            || call_log::names(vr, nvr),
+            |l| call_log::names(l, vr, nvr),
             |m| {
                 let status = m.get_real(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)?;
-                log_returned(m, Call::GetReal, || call_log::assignments(vr, value, nvr, Decimal));
+                log_returned(m, Call::GetReal, |l| call_log::assignments(l, vr, value, nvr, Decimal));
                 Ok(status)
             },
         )
@@ -385,10 +395,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
         guard(
             c,
             Call::GetInteger,
-            || call_log::names(vr, nvr),
+            |l| call_log::names(l, vr, nvr),
             |m| {
                 let status = m.get_integer(slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)?;
-                log_returned(m, Call::GetInteger, || call_log::assignments(vr, value, nvr, |x| x));
+                log_returned(m, Call::GetInteger, |l| call_log::assignments(l, vr, value, nvr, |x| x));
                 Ok(status)
             },
         )
@@ -410,7 +420,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
         guard(
             c,
             Call::GetBoolean,
-            || call_log::names(vr, nvr),
+            |l| call_log::names(l, vr, nvr),
             |m| {
                 let vrs = slice(vr, nvr, "vr[]")?;
                 let out = slice_mut(value, nvr, "value[]")?;
@@ -419,7 +429,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
                 for (o, f) in out.iter_mut().zip(flags) {
                     *o = f as fmi2Boolean;
                 }
-                log_returned(m, Call::GetBoolean, || call_log::assignments(vr, value, nvr, |b| b != 0));
+                log_returned(m, Call::GetBoolean, |l| call_log::assignments(l, vr, value, nvr, |b| b != 0));
                 Ok(status)
             },
         )
@@ -441,7 +451,7 @@ pub unsafe extern "C" fn fmi2GetString(
         guard(
             c,
             Call::GetString,
-            || call_log::names(vr, nvr),
+            |l| call_log::names(l, vr, nvr),
             |m| {
                 slice_mut(value, nvr, "value[]")?;
                 m.no_strings(slice(vr, nvr, "vr[]")?)
@@ -465,7 +475,7 @@ pub unsafe extern "C" fn fmi2SetReal(
         guard(
             c,
             Call::SetReal,
-            || call_log::assignments(vr, value, nvr, Decimal),
+            |l| call_log::assignments(l, vr, value, nvr, Decimal),
             |m| m.set_real(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?),
         )
     }
@@ -486,7 +496,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
         guard(
             c,
             Call::SetInteger,
-            || call_log::assignments(vr, value, nvr, |x| x),
+            |l| call_log::assignments(l, vr, value, nvr, |x| x),
             |m| m.set_integer(slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?),
         )
     }
@@ -507,7 +517,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         guard(
             c,
             Call::SetBoolean,
-            || call_log::assignments(vr, value, nvr, |b| b != 0),
+            |l| call_log::assignments(l, vr, value, nvr, |b| b != 0),
             |m| {
                 let flags: Vec<bool> = slice(value, nvr, "value[]")?.iter().map(|&b| b != 0).collect();
                 m.set_boolean(slice(vr, nvr, "vr[]")?, &flags)
@@ -531,7 +541,7 @@ pub unsafe extern "C" fn fmi2SetString(
         guard(
             c,
             Call::SetString,
-            || call_log::names(vr, nvr),
+            |l| call_log::names(l, vr, nvr),
             |m| {
                 slice(value, nvr, "value[]")?;
                 m.no_strings(slice(vr, nvr, "vr[]")?)
@@ -565,7 +575,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
         guard(
             c,
             Call::GetFMUstate,
-            || state_slot(FMUstate),
+            |_| state_slot(FMUstate),
             |m| {
                 let slot = out(FMUstate, "FMUstate")?;
                 *slot = as_state(m.get_fmu_state(handle(*slot))?);
@@ -582,7 +592,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     unsafe {
-        guard(c, Call::SetFMUstate, || format!("FMUstate = {FMUstate:?}"), |m| m.set_fmu_state(required(FMUstate)?))
+        guard(c, Call::SetFMUstate, |_| format!("FMUstate = {FMUstate:?}"), |m| m.set_fmu_state(required(FMUstate)?))
     }
 }
 
@@ -596,7 +606,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
         guard(
             c,
             Call::FreeFMUstate,
-            || state_slot(FMUstate),
+            |_| state_slot(FMUstate),
             |m| {
                 let slot = out(FMUstate, "FMUstate")?;
                 let Some(h) = handle(*slot) else { return Ok(Status::Ok) };
@@ -622,7 +632,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         guard(
             c,
             Call::SerializedFMUstateSize,
-            || format!("FMUstate = {FMUstate:?}"),
+            |_| format!("FMUstate = {FMUstate:?}"),
             |m| {
                 let size = out(size, "size")?;
                 *size = m.serialize_fmu_state(required(FMUstate)?)?.len();
@@ -647,7 +657,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         guard(
             c,
             Call::SerializeFMUstate,
-            || format!("FMUstate = {FMUstate:?}, size = {size}"),
+            |_| format!("FMUstate = {FMUstate:?}, size = {size}"),
             |m| {
                 let bytes = m.serialize_fmu_state(required(FMUstate)?)?;
                 if size < bytes.len() {
@@ -680,7 +690,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         guard(
             c,
             Call::DeSerializeFMUstate,
-            || format!("size = {size}, {}", state_slot(FMUstate)),
+            |_| format!("size = {size}, {}", state_slot(FMUstate)),
             |m| {
                 let slot = out(FMUstate, "FMUstate")?;
                 let bytes = slice(serializedState as *const u8, size, "serializedState")?;
@@ -709,7 +719,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
         guard(
             c,
             Call::GetDirectionalDerivative,
-            || format!("nUnknown = {_nUnknown}, nKnown = {_nKnown}"),
+            |_| format!("nUnknown = {_nUnknown}, nKnown = {_nKnown}"),
             |_| unsupported("providesDirectionalDerivative=\"false\""),
         )
     }
@@ -734,7 +744,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         guard(
             c,
             Call::SetRealInputDerivatives,
-            || call_log::derivatives(vr, order, value, nvr),
+            |l| call_log::derivatives(l, vr, order, value, nvr),
             |m| {
                 m.set_real_input_derivatives(
                     slice(vr, nvr, "vr[]")?,
@@ -762,14 +772,14 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         guard(
             c,
             Call::GetRealOutputDerivatives,
-            || call_log::derivative_names(vr, order, nvr),
+            |l| call_log::derivative_names(l, vr, order, nvr),
             |m| {
                 let status = m.get_real_output_derivatives(
                     slice(vr, nvr, "vr[]")?,
                     slice(order, nvr, "order[]")?,
                     slice_mut(value, nvr, "value[]")?,
                 )?;
-                log_returned(m, Call::GetRealOutputDerivatives, || call_log::derivatives(vr, order, value, nvr));
+                log_returned(m, Call::GetRealOutputDerivatives, |l| call_log::derivatives(l, vr, order, value, nvr));
                 Ok(status)
             },
         )
@@ -788,7 +798,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     // noSetFMUStatePriorToCurrentPoint needs nothing: the instance keeps no history.
-    let args = || {
+    let args = |_: &Layout| {
         format!(
             "currentCommunicationPoint = {} s, communicationStepSize = {} s, noSetFMUStatePriorToCurrentPoint = {}",
             Decimal(currentCommunicationPoint),
@@ -806,11 +816,16 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe {
-        guard(c, Call::CancelStep, String::new, |_| {
-            Err(Failure::error(
-                "no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")",
-            ))
-        })
+        guard(
+            c,
+            Call::CancelStep,
+            |_| String::new(),
+            |_| {
+                Err(Failure::error(
+                    "no step is in progress: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=\"false\")",
+                ))
+            },
+        )
     }
 }
 
@@ -838,7 +853,7 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
         guard(
             c,
             Call::GetStatus,
-            || status_kind(s),
+            |_| status_kind(s),
             |m| {
                 out(value, "value")?;
                 status_unavailable(m, s)
@@ -857,7 +872,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
         guard(
             c,
             Call::GetRealStatus,
-            || status_kind(s),
+            |_| status_kind(s),
             |m| {
                 let value = out(value, "value")?;
                 if s == fmi2StatusKind_fmi2LastSuccessfulTime {
@@ -885,7 +900,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
         guard(
             c,
             Call::GetIntegerStatus,
-            || status_kind(s),
+            |_| status_kind(s),
             |m| {
                 out(value, "value")?;
                 status_unavailable(m, s)
@@ -908,7 +923,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         guard(
             c,
             Call::GetBooleanStatus,
-            || status_kind(s),
+            |_| status_kind(s),
             |m| {
                 let value = out(value, "value")?;
                 if s == fmi2StatusKind_fmi2Terminated {
@@ -936,7 +951,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         guard(
             c,
             Call::GetStringStatus,
-            || status_kind(s),
+            |_| status_kind(s),
             |m| {
                 out(value, "value")?;
                 status_unavailable(m, s)

@@ -1,15 +1,22 @@
 //! The safe instance API: everything an FMI call does, with Rust types and `Result`s.
-
-use crate::decimal::{Decimal, Decimals};
-use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
-use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
+//!
+//! An instance runs one scene's [`Layout`]. Inputs and parameters live in `values`, indexed by
+//! value reference; the particle's motion lives in `motion`, whatever outputs the scene has.
+//! Every output is computed from the motion, the inputs and the parameters by
+//! [`Instance::output`], one arm per [`Quantity`]. FMU states are in [`super::fmu_states`].
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
+use crate::decimal::{Decimal, Decimals};
+use crate::physics::{Fluid, Forces, Particle, Vec3};
+use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
+
+use super::layout::{Layout, Quantity, Variable};
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
-use super::snapshot::{self, Snapshot};
-use super::variables::{BaseType, COUNT, Causality, VARIABLES, Var, Variable};
+use super::snapshot::Snapshot;
+use super::variables::{BaseType, Causality, Unit};
 
 /// A failed call: fmi2Error or fmi2Fatal, with the message for the log.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,58 +48,64 @@ const TIME_TOLERANCE: f64 = 1e-9;
 pub struct Instance {
     /// The GUID of the model description this instance was created for; it tags serialized
     /// FMU states, so that bytes of another model are refused.
-    guid: String,
+    pub(super) guid: String,
+    /// The scene's variables.
+    pub(super) layout: Arc<Layout>,
     sink: Box<dyn LogSink>,
     logging: [bool; LogCategory::ALL.len()],
-    state: States,
-    /// Current value of every variable, indexed by value reference (Booleans as 0/1).
-    values: [f64; COUNT],
-    start_time: f64,
-    time: f64,
-    stop_time: Option<f64>,
-    master_tolerance: Option<f64>,
-    solver: Integrator,
-    /// du_f/dt of the fluid velocity inputs over the next step (fmi2SetRealInputDerivatives).
-    input_derivatives: Vec3,
+    pub(super) state: States,
+    /// Value of every input and parameter, by value reference (Booleans as 0/1). The slots of
+    /// outputs are unused: outputs are computed.
+    pub(super) values: Vec<f64>,
+    /// Position and velocity of the particle.
+    pub(super) motion: State,
+    /// Internal steps accepted in the last fmi2DoStep.
+    pub(super) steps: u64,
+    pub(super) start_time: f64,
+    pub(super) time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) master_tolerance: Option<f64>,
+    pub(super) solver: Integrator,
+    /// du_f/dt of the fluid velocity inputs over the next step (fmi2SetRealInputDerivatives),
+    /// per component where the master gave one since it last set the value.
+    pub(super) input_derivatives: [Option<f64>; 3],
     /// FMU states held for the master, by handle. The handle is what the master sees as its
     /// `fmi2FMUstate` pointer, so a foreign or freed pointer is an unknown handle, never memory.
-    fmu_states: BTreeMap<u64, Snapshot>,
-    last_handle: u64,
+    pub(super) fmu_states: BTreeMap<u64, Snapshot>,
+    pub(super) last_handle: u64,
 }
 
 /// The FMU states an instance keeps at most, so that a master that never frees them cannot
 /// exhaust memory.
 pub const MAX_FMU_STATES: usize = 100_000;
 
-const FLUID_VELOCITY: [Var; 3] = [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ];
-
-fn start_values() -> [f64; COUNT] {
-    std::array::from_fn(|i| VARIABLES[i].start.unwrap_or(0.0))
-}
-
+/// `value` of `var` with its unit, for messages.
 fn fmt_value(var: &Variable, value: f64) -> String {
     match var.unit {
-        Some(unit) if unit != super::variables::Unit::One => format!("{} {}", Decimal(value), unit.symbol()),
+        Some(unit) if unit != Unit::One => format!("{} {}", Decimal(value), unit.symbol()),
         _ => Decimal(value).to_string(),
     }
 }
 
 impl Instance {
-    /// A freshly instantiated instance of the model with GUID `guid`, with start values,
-    /// logging to `sink`.
-    pub fn new(guid: impl Into<String>, logging_on: bool, sink: Box<dyn LogSink>) -> Self {
+    /// A freshly instantiated instance of `layout`, whose model description has GUID `guid`,
+    /// with start values, logging to `sink`.
+    pub fn new(layout: Arc<Layout>, guid: impl Into<String>, logging_on: bool, sink: Box<dyn LogSink>) -> Self {
         let mut instance = Instance {
             guid: guid.into(),
+            values: Vec::new(),
+            layout,
             sink,
             logging: LogCategory::ALL.map(|c| c.on_by_default(logging_on)),
             state: States::INSTANTIATED,
-            values: start_values(),
+            motion: State { position: Vec3::zeros(), velocity: Vec3::zeros() },
+            steps: 0,
             start_time: 0.0,
             time: 0.0,
             stop_time: None,
             master_tolerance: None,
             solver: Integrator::new(MethodKind::ExponentialRosenbrock, 1e-9, None),
-            input_derivatives: Vec3::zeros(),
+            input_derivatives: [None; 3],
             fmu_states: BTreeMap::new(),
             last_handle: 0,
         };
@@ -101,15 +114,20 @@ impl Instance {
     }
 
     fn restore_start(&mut self) {
-        self.values = start_values();
+        self.values = self.layout.variables.iter().map(|v| v.start.unwrap_or(0.0)).collect();
         self.state = States::INSTANTIATED;
         self.start_time = 0.0;
         self.time = 0.0;
         self.stop_time = None;
         self.master_tolerance = None;
         self.solver = self.configured_integrator();
-        self.input_derivatives = Vec3::zeros();
+        self.input_derivatives = [None; 3];
         self.load_initial_state();
+    }
+
+    /// The scene's variables.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
     }
 
     /// The current life-cycle state.
@@ -131,15 +149,15 @@ impl Instance {
     }
 
     /// Runs `body` as FMI function `call`: logs the call with its arguments (`args`, built only
-    /// when logCalls is on), checks it against the life cycle, logs the failure (prefixed with
+    /// when logCalls is on, from the layout that names the variables), checks it against the life cycle, logs the failure (prefixed with
     /// the function's name) and moves to the Error or Fatal state when the call fails.
     pub fn run<T>(
         &mut self,
         call: Call,
-        args: impl FnOnce() -> String,
+        args: impl FnOnce(&Layout) -> String,
         body: impl FnOnce(&mut Self) -> CallResult<T>,
     ) -> CallResult<T> {
-        self.log(Status::Ok, LogCategory::Calls, || format!("{}({})", call.name(), args()));
+        self.log(Status::Ok, LogCategory::Calls, || format!("{}({})", call.name(), args(&self.layout)));
         let result = if call.allowed_in().contains(self.state) {
             body(self)
         } else {
@@ -220,8 +238,10 @@ impl Instance {
 
     /// fmi2ExitInitializationMode: checks every value and sets the particle at its start.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        for var in Var::ALL {
-            self.check_value(*var, self.value(*var))?;
+        for (vr, var) in self.layout.variables.iter().enumerate() {
+            if var.causality != Causality::Output {
+                self.check_value(var, self.values[vr])?;
+            }
         }
         self.load_initial_state();
         self.solver = self.configured_integrator();
@@ -243,24 +263,73 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    fn variable(&self, vr: u32, base: BaseType) -> CallResult<Var> {
-        let var = Var::from_vr(vr)
-            .ok_or_else(|| Failure::error(format!("unknown value reference {vr} (the model has 0..{})", COUNT - 1)))?;
-        let def = var.def();
-        if def.base.access() != base {
+    /// The variable with value reference `vr`, which must be accessed as `base`.
+    fn variable(&self, vr: u32, base: BaseType) -> CallResult<&Variable> {
+        let var = self.layout.variable(vr).ok_or_else(|| {
+            Failure::error(format!(
+                "unknown value reference {vr} (the model has 0..{})",
+                self.layout.variables.len() - 1
+            ))
+        })?;
+        if var.base.access() != base {
             return Err(Failure::error(format!(
                 "value reference {vr} ({}) is a {:?}, not a {base:?}",
-                def.name, def.base
+                var.name, var.base
             )));
         }
         Ok(var)
     }
 
-    /// The stored value of `var` (Booleans as 0/1): what was set, or what the last step or
-    /// initialization left. The drag force and the Reynolds number are not stored; the getters
-    /// compute them from the state and the inputs as they are at the call.
-    pub fn value(&self, var: Var) -> f64 {
-        self.values[var as usize]
+    /// The value of input or parameter `quantity` (component `c`), if the scene has it.
+    fn quantity(&self, quantity: Quantity, c: usize) -> Option<f64> {
+        self.layout.vr(quantity).map(|vr| self.values[vr as usize + c])
+    }
+
+    /// The vector input or parameter `quantity`, if the scene has it.
+    fn vector(&self, quantity: Quantity) -> Option<Vec3> {
+        self.layout.vr(quantity).map(|vr| Vec3::from_column_slice(&self.values[vr as usize..vr as usize + 3]))
+    }
+
+    /// A quantity every scene has.
+    fn required(&self, quantity: Quantity) -> f64 {
+        self.quantity(quantity, 0).expect("every scene has the fluid, particle and solver variables")
+    }
+
+    /// The drag force and Reynolds number at the current motion and inputs.
+    fn drag_outputs(&self) -> (Vec3, f64) {
+        let problem = self.problem();
+        let w = self.motion.velocity - problem.fluid_velocity;
+        let e = problem.drag.evaluate(&w);
+        (-e.coefficient * w, e.reynolds)
+    }
+
+    /// The value of output `quantity`, component `c`. `drag` caches the drag outputs over one
+    /// call, which may ask for several of them.
+    fn output(&self, quantity: Quantity, c: usize, drag: &mut Option<(Vec3, f64)>) -> f64 {
+        let mut drag_outputs = || *drag.get_or_insert_with(|| self.drag_outputs());
+        match quantity {
+            Quantity::Position => self.motion.position[c],
+            Quantity::Velocity => self.motion.velocity[c],
+            Quantity::DragForce => drag_outputs().0[c],
+            Quantity::Reynolds => drag_outputs().1,
+            Quantity::SolverSteps => self.steps.min(i32::MAX as u64) as f64,
+            Quantity::FluidVelocity
+            | Quantity::FluidDensity
+            | Quantity::FluidViscosity
+            | Quantity::FluidAcceleration
+            | Quantity::ParticleRadius
+            | Quantity::ParticleDensity
+            | Quantity::InitialPosition
+            | Quantity::InitialVelocity
+            | Quantity::GravityEnabled
+            | Quantity::Gravity
+            | Quantity::BuoyancyEnabled
+            | Quantity::AddedMassCoefficient
+            | Quantity::MeanFreePath
+            | Quantity::SolverMethod
+            | Quantity::SolverTolerance
+            | Quantity::SolverStep => self.quantity(quantity, c).expect("the layout holds the quantity it names"),
+        }
     }
 
     /// Reads `vrs` of type `base` into `out` through `convert`.
@@ -269,25 +338,16 @@ impl Instance {
             // Outputs are "calculated" from the start values as they are now.
             self.load_initial_state();
         }
-        let vars = vrs.iter().map(|&vr| self.variable(vr, base)).collect::<CallResult<Vec<_>>>()?;
-        // The drag force and Reynolds number depend on the inputs as they are now, so they are
-        // computed here, once per call, and only when asked for.
         let mut drag = None;
-        for (slot, var) in out.iter_mut().zip(vars) {
-            let mut drag_output = || *drag.get_or_insert_with(|| self.drag_outputs());
-            let value = match var {
-                Var::DragForceX => drag_output().0.x,
-                Var::DragForceY => drag_output().0.y,
-                Var::DragForceZ => drag_output().0.z,
-                Var::Reynolds => drag_output().1,
-                _ => self.value(var),
-            };
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            let var = self.variable(vr, base)?;
+            let value = self.output(var.quantity, var.component, &mut drag);
             if !value.is_finite() {
                 return Err(Failure::error(format!(
                     "{} = {value} overflows f64 at the current state and inputs (velocity {} m/s, fluid velocity {} m/s)",
-                    var.def().name,
-                    Decimals(self.vec3(Var::VelocityX).as_slice()),
-                    Decimals(self.vec3(Var::FluidVelocityX).as_slice())
+                    var.name,
+                    Decimals(self.motion.velocity.as_slice()),
+                    Decimals(self.fluid().velocity.as_slice())
                 )));
             }
             *slot = convert(value);
@@ -311,14 +371,13 @@ impl Instance {
     }
 
     /// Checks that `value` may be given to `var` now.
-    fn check_value(&self, var: Var, value: f64) -> CallResult<()> {
-        let def = var.def();
-        if let Some(reason) = def.domain.violation(value) {
+    fn check_value(&self, var: &Variable, value: f64) -> CallResult<()> {
+        if let Some(reason) = var.domain.violation(value) {
             return Err(Failure::error(format!(
                 "{} = {} is invalid: {reason}{}",
-                def.name,
-                fmt_value(def, value),
-                match def.domain.bounds() {
+                var.name,
+                fmt_value(var, value),
+                match var.domain.bounds() {
                     (Some(lo), Some(hi)) => format!(" [{}, {}]", Decimal(lo), Decimal(hi)),
                     _ => String::new(),
                 }
@@ -327,9 +386,8 @@ impl Instance {
         Ok(())
     }
 
-    fn check_settable(&self, var: Var) -> CallResult<()> {
-        let def = var.def();
-        let ok = match def.causality {
+    fn check_settable(&self, var: &Variable) -> CallResult<()> {
+        let ok = match var.causality {
             Causality::Output => false,
             Causality::Input => true,
             Causality::Parameter => self.state != States::STEP_COMPLETE,
@@ -337,28 +395,27 @@ impl Instance {
         if ok {
             Ok(())
         } else {
-            let what = match def.causality {
+            let what = match var.causality {
                 Causality::Output => "an output, computed by the FMU",
                 _ => "a fixed parameter, which cannot change after initialization",
             };
-            Err(Failure::error(format!("{} cannot be set: it is {what}", def.name)))
+            Err(Failure::error(format!("{} cannot be set: it is {what}", var.name)))
         }
     }
 
     /// Writes `values` to `vrs`: all of them or, when one is refused, none.
     fn set(&mut self, vrs: &[u32], values: &[f64], base: BaseType) -> CallResult {
-        let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let var = self.variable(vr, base)?;
             self.check_settable(var)?;
             self.check_value(var, value)?;
-            vars.push(var);
         }
-        for (var, &value) in vars.into_iter().zip(values) {
-            self.values[var as usize] = value;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.values[vr as usize] = value;
+            let var = &self.layout.variables[vr as usize];
             // A value set without a derivative holds until the next communication point.
-            if let Some(i) = FLUID_VELOCITY.iter().position(|v| *v == var) {
-                self.input_derivatives[i] = 0.0;
+            if var.quantity == Quantity::FluidVelocity {
+                self.input_derivatives[var.component] = None;
             }
         }
         Ok(Status::Ok)
@@ -390,69 +447,79 @@ impl Instance {
         }
     }
 
-    fn vec3(&self, x: Var) -> Vec3 {
-        let i = x as usize;
-        Vec3::new(self.values[i], self.values[i + 1], self.values[i + 2])
-    }
-
-    fn set_vec3(&mut self, x: Var, v: &Vec3) {
-        self.values[x as usize..x as usize + 3].copy_from_slice(v.as_slice());
-    }
-
     /// The particle as the parameters describe it.
     pub fn particle(&self) -> Particle {
-        Particle { radius: self.value(Var::ParticleRadius), density: self.value(Var::ParticleDensity) }
+        Particle { radius: self.required(Quantity::ParticleRadius), density: self.required(Quantity::ParticleDensity) }
     }
 
     /// The fluid as the inputs describe it now.
     pub fn fluid(&self) -> Fluid {
         Fluid {
-            velocity: self.vec3(Var::FluidVelocityX),
-            density: self.value(Var::FluidDensity),
-            viscosity: self.value(Var::FluidViscosity),
+            velocity: self.vector(Quantity::FluidVelocity).expect("every scene has the fluid velocity"),
+            density: self.required(Quantity::FluidDensity),
+            viscosity: self.required(Quantity::FluidViscosity),
         }
     }
 
-    /// The body forces the parameters switch on.
-    pub fn body_forces(&self) -> BodyForces {
-        BodyForces {
-            gravity: (self.value(Var::GravityEnabled) != 0.0).then(|| self.vec3(Var::GravityX)),
-            buoyancy: self.value(Var::BuoyancyEnabled) != 0.0,
+    /// The forces acting, as the scene declares them and the parameters set them now.
+    pub fn forces(&self) -> Forces {
+        let layout = &self.layout;
+        let switched = |quantity| self.quantity(quantity, 0).is_none_or(|on| on != 0.0);
+        let gravity = (layout.gravity && switched(Quantity::GravityEnabled))
+            .then(|| self.vector(Quantity::Gravity).expect("a scene with gravity has gravity.x|y|z"));
+        Forces {
+            drag: layout.drag,
+            slip_correction: self.quantity(Quantity::MeanFreePath, 0),
+            gravity,
+            buoyancy: layout.buoyancy && switched(Quantity::BuoyancyEnabled),
+            pressure_gradient: layout.pressure_gradient,
+            added_mass: self.quantity(Quantity::AddedMassCoefficient, 0),
         }
+    }
+
+    /// The fluid acceleration a_f over the next step: the fluid velocity's input derivative
+    /// where the master gave one, else the `fluid.acceleration.*` input where the scene has it,
+    /// else 0.
+    pub fn fluid_acceleration(&self) -> Vec3 {
+        Vec3::from_fn(|c, _| {
+            self.input_derivatives[c].unwrap_or_else(|| self.quantity(Quantity::FluidAcceleration, c).unwrap_or(0.0))
+        })
+    }
+
+    /// The problem of the next step: the particle, the fluid and the forces, linearised.
+    fn problem(&self) -> Problem {
+        Problem::new(&self.particle(), &self.fluid(), &self.forces(), self.fluid_acceleration())
     }
 
     /// Position and velocity of the particle now.
     pub fn particle_state(&self) -> State {
-        State { position: self.vec3(Var::PositionX), velocity: self.vec3(Var::VelocityX) }
+        self.motion
     }
 
+    /// Puts the particle at its initial position and velocity.
     fn load_initial_state(&mut self) {
-        let (x, v) = (self.vec3(Var::InitialPositionX), self.vec3(Var::InitialVelocityX));
-        self.set_vec3(Var::PositionX, &x);
-        self.set_vec3(Var::VelocityX, &v);
-        self.values[Var::SolverSteps as usize] = 0.0;
-    }
-
-    /// Drag force and Reynolds number at the current state and inputs.
-    fn drag_outputs(&self) -> (Vec3, f64) {
-        let fluid = self.fluid();
-        let law = DragModel::new(&self.particle(), &fluid);
-        let w = self.vec3(Var::VelocityX) - fluid.velocity;
-        let e = law.evaluate(&w);
-        (-e.coefficient * w, e.reynolds)
+        self.motion = State {
+            position: self.vector(Quantity::InitialPosition).expect("every scene has an initial position"),
+            velocity: self.vector(Quantity::InitialVelocity).expect("every scene has an initial velocity"),
+        };
+        self.steps = 0;
     }
 
     /// The method the parameters choose, fresh (no step size carried yet).
-    fn configured_integrator(&self) -> Integrator {
-        let kind =
-            MethodKind::from_value(self.value(Var::SolverMethod) as i64).unwrap_or(MethodKind::ExponentialRosenbrock);
-        let step = self.value(Var::SolverStep);
-        Integrator::new(kind, self.effective_tolerance(), (step > 0.0).then_some(step))
+    pub(super) fn configured_integrator(&self) -> Integrator {
+        let step = self.required(Quantity::SolverStep);
+        Integrator::new(self.method(), self.effective_tolerance(), (step > 0.0).then_some(step))
+    }
+
+    /// The method `solver.method` names.
+    pub(super) fn method(&self) -> MethodKind {
+        MethodKind::from_value(self.required(Quantity::SolverMethod) as i64)
+            .unwrap_or(MethodKind::ExponentialRosenbrock)
     }
 
     /// The tolerance the integrator uses: `solver.tolerance`, or the master's tighter one.
     pub fn effective_tolerance(&self) -> f64 {
-        let own = self.value(Var::SolverTolerance);
+        let own = self.required(Quantity::SolverTolerance);
         self.master_tolerance.map_or(own, |m| own.min(m))
     }
 
@@ -488,14 +555,14 @@ impl Instance {
                 Decimal(stop)
             )));
         }
-        for var in
-            [Var::FluidVelocityX, Var::FluidVelocityY, Var::FluidVelocityZ, Var::FluidDensity, Var::FluidViscosity]
-        {
-            self.check_value(var, self.value(var))?;
+        for (vr, var) in self.layout.variables.iter().enumerate() {
+            if var.causality == Causality::Input {
+                self.check_value(var, self.values[vr])?;
+            }
         }
-        let problem = Problem::new(&self.particle(), &self.fluid(), &self.body_forces(), self.input_derivatives);
+        let problem = self.problem();
         let mut solver = self.solver;
-        let (next, stats) = match solver.advance(&problem, &self.particle_state(), h) {
+        let (next, stats) = match solver.advance(&problem, &self.motion, h) {
             Ok(done) => done,
             Err(e @ SolveError::Unstable { .. }) => {
                 // The step cannot be made as asked; the state stays at t, where the master can
@@ -509,18 +576,18 @@ impl Instance {
             Err(e) => return Err(Failure::error(format!("integration from t = {} s failed: {e}", Decimal(t)))),
         };
         self.solver = solver;
-        self.set_vec3(Var::PositionX, &next.position);
-        self.set_vec3(Var::VelocityX, &next.velocity);
-        self.values[Var::SolverSteps as usize] = stats.accepted.min(i32::MAX as u64) as f64;
-        // The inputs as the FMU extrapolated them to the end of the step.
+        self.motion = next;
+        self.steps = stats.accepted;
+        // The fluid velocity input as the FMU extrapolated it to the end of the step.
         let fluid_end = problem.fluid_velocity_at(h);
-        self.set_vec3(Var::FluidVelocityX, &fluid_end);
+        let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
+        self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
         self.time = t + h;
         self.log(Status::Ok, LogCategory::Solver, || {
             format!(
                 "t = {} s, {}: {} steps accepted, {} rejected, {} drag evaluations, next step {}",
                 Decimal(self.time),
-                MethodKind::from_value(self.value(Var::SolverMethod) as i64).map_or("?", |m| m.name()),
+                self.method().name(),
                 stats.accepted,
                 stats.rejected,
                 stats.drag_evaluations,
@@ -532,40 +599,40 @@ impl Instance {
 
     /// The Real variable `vr` of `causality`, whose derivative of `order` is asked for; only
     /// first derivatives exist (canInterpolateInputs, maxOutputDerivativeOrder = 1).
-    fn first_derivative_of(&self, vr: u32, order: i32, causality: Causality) -> CallResult<Var> {
+    fn first_derivative_of(&self, vr: u32, order: i32, causality: Causality) -> CallResult<&Variable> {
         let var = self.variable(vr, BaseType::Real)?;
-        let name = var.def().name;
-        if var.def().causality != causality {
+        if var.causality != causality {
             let what = match causality {
                 Causality::Input => "an input",
                 Causality::Output => "an output",
                 Causality::Parameter => "a parameter",
             };
-            return Err(Failure::error(format!("{name} is not {what}")));
+            return Err(Failure::error(format!("{} is not {what}", var.name)));
         }
         if order != 1 {
             return Err(Failure::error(format!(
-                "derivative order {order} of {name}: only first derivatives are supported"
+                "derivative order {order} of {}: only first derivatives are supported",
+                var.name
             )));
         }
         Ok(var)
     }
 
     /// fmi2SetRealInputDerivatives: first derivatives of the fluid velocity inputs, applied
-    /// over the next step(s) until the input is set again. Derivatives of the fluid density and
-    /// viscosity can only be zero: those inputs are held constant over a step.
+    /// over the next step(s) until the input is set again. Derivatives of the other inputs can
+    /// only be zero: they are held constant over a step.
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
         let mut updates = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let var = self.first_derivative_of(vr, order, Causality::Input)?;
-            let name = var.def().name;
+            let name = &var.name;
             if !value.is_finite() {
                 return Err(Failure::error(format!("d({name})/dt = {} must be finite", Decimal(value))));
             }
-            match FLUID_VELOCITY.iter().position(|v| *v == var) {
-                Some(i) => updates.push((i, value)),
-                None if value == 0.0 => {}
-                None => {
+            match var.quantity {
+                Quantity::FluidVelocity => updates.push((var.component, value)),
+                _ if value == 0.0 => {}
+                _ => {
                     return Err(Failure::error(format!(
                         "d({name})/dt = {}: {name} is held constant over a step; only the fluid velocity can vary",
                         Decimal(value)
@@ -573,8 +640,8 @@ impl Instance {
                 }
             }
         }
-        for (i, value) in updates {
-            self.input_derivatives[i] = value;
+        for (c, value) in updates {
+            self.input_derivatives[c] = Some(value);
         }
         Ok(Status::Ok)
     }
@@ -582,168 +649,56 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: first time derivatives of the Real outputs at the current
     /// time (the position's is the velocity, the velocity's the acceleration, and so on).
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let fluid = self.fluid();
-        let problem = Problem::new(&self.particle(), &fluid, &self.body_forces(), self.input_derivatives);
-        let v = self.vec3(Var::VelocityX);
-        let w = v - fluid.velocity;
+        let problem = self.problem();
+        let v = self.motion.velocity;
+        let w = v - problem.fluid_velocity;
         let e = problem.drag.evaluate(&w);
         // dw/dt = a − β·w, and dv/dt = dw/dt + du_f/dt.
         let w_rate = problem.forcing - e.rate(problem.drag.inverse_mass) * w;
-        let acceleration = w_rate + self.input_derivatives;
+        let acceleration = w_rate + problem.fluid_acceleration;
         let direction = if e.speed > 0.0 { w / e.speed } else { Vec3::zeros() };
         let speed_rate = direction.dot(&w_rate);
         // d(−k(|w|)·w)/dt = −k·(ẇ + α·(ŵ·ẇ)·ŵ).
         let force_rate = -e.coefficient * (w_rate + e.anisotropy() * speed_rate * direction);
         for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
             let var = self.first_derivative_of(vr, order, Causality::Output)?;
-            let i = var as usize;
-            let component = |first: Var| i - first as usize;
-            *slot = match var {
-                Var::PositionX | Var::PositionY | Var::PositionZ => v[component(Var::PositionX)],
-                Var::VelocityX | Var::VelocityY | Var::VelocityZ => acceleration[component(Var::VelocityX)],
-                Var::DragForceX | Var::DragForceY | Var::DragForceZ => force_rate[component(Var::DragForceX)],
-                Var::Reynolds => problem.drag.reynolds_per_speed * speed_rate,
-                _ => unreachable!("every Real output is listed"),
+            let c = var.component;
+            *slot = match var.quantity {
+                Quantity::Position => v[c],
+                Quantity::Velocity => acceleration[c],
+                Quantity::DragForce => force_rate[c],
+                Quantity::Reynolds => problem.drag.reynolds_per_speed * speed_rate,
+                Quantity::SolverSteps
+                | Quantity::FluidVelocity
+                | Quantity::FluidDensity
+                | Quantity::FluidViscosity
+                | Quantity::FluidAcceleration
+                | Quantity::ParticleRadius
+                | Quantity::ParticleDensity
+                | Quantity::InitialPosition
+                | Quantity::InitialVelocity
+                | Quantity::GravityEnabled
+                | Quantity::Gravity
+                | Quantity::BuoyancyEnabled
+                | Quantity::AddedMassCoefficient
+                | Quantity::MeanFreePath
+                | Quantity::SolverMethod
+                | Quantity::SolverTolerance
+                | Quantity::SolverStep => {
+                    return Err(Failure::error(format!("{} is not a continuous Real output", var.name)));
+                }
             };
+            if !slot.is_finite() {
+                return Err(Failure::error(format!(
+                    "d({})/dt = {} overflows f64 at the current state and inputs (velocity {} m/s, fluid velocity {} m/s)",
+                    var.name,
+                    slot,
+                    Decimals(v.as_slice()),
+                    Decimals(problem.fluid_velocity.as_slice())
+                )));
+            }
         }
         Ok(Status::Ok)
-    }
-
-    /// The instance's future as plain values.
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
-            state: self.state.bits(),
-            values: self.values.to_vec(),
-            input_derivatives: self.input_derivatives.into(),
-            start_time: self.start_time,
-            time: self.time,
-            stop_time: self.stop_time,
-            master_tolerance: self.master_tolerance,
-            solver_next_step: self.solver.next_step(),
-            solver_carried_acceleration: self.solver.carried_acceleration().map(Into::into),
-        }
-    }
-
-    /// Checks everything in `s` before any of it is used.
-    fn check_snapshot(s: &Snapshot) -> CallResult<(States, [f64; COUNT])> {
-        let bad = |why: String| Err(Failure::error(format!("invalid FMU state: {why}")));
-        let Some(state) = States::from_bits(s.state).filter(|st| {
-            [
-                States::INSTANTIATED,
-                States::INITIALIZATION_MODE,
-                States::STEP_COMPLETE,
-                States::STEP_FAILED,
-                States::TERMINATED,
-            ]
-            .contains(st)
-        }) else {
-            return bad(format!("life-cycle state bits {:#x}", s.state));
-        };
-        let Ok(values) = <[f64; COUNT]>::try_from(s.values.as_slice()) else {
-            return bad(format!("{} values for {COUNT} variables", s.values.len()));
-        };
-        for var in Var::ALL {
-            let value = values[*var as usize];
-            let def = var.def();
-            let wrong = match def.causality {
-                Causality::Output => !value.is_finite(),
-                _ => def.domain.violation(value).is_some(),
-            } || (def.base == BaseType::Boolean && value != 0.0 && value != 1.0);
-            if wrong {
-                return bad(format!("{} = {value}", def.name));
-            }
-        }
-        let times_ok = s.start_time.is_finite()
-            && s.time.is_finite()
-            && s.stop_time.is_none_or(f64::is_finite)
-            && s.master_tolerance.is_none_or(|t| t.is_finite() && t > 0.0)
-            && s.solver_next_step.is_none_or(|h| h.is_finite() && h > 0.0)
-            && s.input_derivatives.iter().all(|d| d.is_finite());
-        if !times_ok {
-            return bad("non-finite or non-positive time, tolerance, step or derivative".into());
-        }
-        if let Some(a) = s.solver_carried_acceleration {
-            if !a.iter().all(|c| c.is_finite()) {
-                return bad(format!("non-finite carried velocity-Verlet acceleration {} m/s2", Decimals(&a)));
-            }
-            let method = MethodKind::from_value(values[Var::SolverMethod as usize] as i64);
-            if method != Some(MethodKind::VelocityVerlet) {
-                return bad(format!(
-                    "a carried acceleration, but solver.method = {} carries none",
-                    method.map_or("?", MethodKind::name)
-                ));
-            }
-        }
-        Ok((state, values))
-    }
-
-    /// Makes `s` the instance's state (fmi2SetFMUstate, and the second half of
-    /// fmi2DeSerializeFMUstate + fmi2SetFMUstate). Nothing changes when `s` is invalid.
-    pub fn restore(&mut self, s: &Snapshot) -> CallResult {
-        let (state, values) = Self::check_snapshot(s)?;
-        self.state = state;
-        self.values = values;
-        self.input_derivatives = Vec3::from(s.input_derivatives);
-        self.start_time = s.start_time;
-        self.time = s.time;
-        self.stop_time = s.stop_time;
-        self.master_tolerance = s.master_tolerance;
-        self.solver = self.configured_integrator();
-        self.solver.set_next_step(s.solver_next_step);
-        self.solver.set_carried_acceleration(s.solver_carried_acceleration.map(Vec3::from));
-        Ok(Status::Ok)
-    }
-
-    fn store_state(&mut self, existing: Option<u64>, s: Snapshot) -> CallResult<u64> {
-        if let Some(handle) = existing {
-            let slot = self.held_state(handle)?;
-            *slot = s;
-            return Ok(handle);
-        }
-        if self.fmu_states.len() >= MAX_FMU_STATES {
-            return Err(Failure::error(format!("{MAX_FMU_STATES} FMU states are held already: free some first")));
-        }
-        self.last_handle += 1;
-        self.fmu_states.insert(self.last_handle, s);
-        Ok(self.last_handle)
-    }
-
-    fn held_state(&mut self, handle: u64) -> CallResult<&mut Snapshot> {
-        self.fmu_states.get_mut(&handle).ok_or_else(|| {
-            Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)"))
-        })
-    }
-
-    /// fmi2GetFMUstate: stores the current state under a new handle, or over `existing`.
-    pub fn get_fmu_state(&mut self, existing: Option<u64>) -> CallResult<u64> {
-        let s = self.snapshot();
-        self.store_state(existing, s)
-    }
-
-    /// fmi2SetFMUstate.
-    pub fn set_fmu_state(&mut self, handle: u64) -> CallResult {
-        let s = self.held_state(handle)?.clone();
-        self.restore(&s)
-    }
-
-    /// fmi2FreeFMUstate.
-    pub fn free_fmu_state(&mut self, handle: u64) -> CallResult {
-        self.fmu_states.remove(&handle).map(|_| Status::Ok).ok_or_else(|| {
-            Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed already?)"))
-        })
-    }
-
-    /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state.
-    pub fn serialize_fmu_state(&mut self, handle: u64) -> CallResult<Vec<u8>> {
-        let s = self.held_state(handle)?.clone();
-        Ok(snapshot::encode(&s, &self.guid))
-    }
-
-    /// fmi2DeSerializeFMUstate: a held state from bytes, checked whole before it is kept.
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: Option<u64>) -> CallResult<u64> {
-        let s = snapshot::decode(bytes, &self.guid).map_err(Failure::error)?;
-        Self::check_snapshot(&s)?;
-        self.store_state(existing, s)
     }
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the end of the last completed step.

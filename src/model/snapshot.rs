@@ -16,7 +16,7 @@ use sha2::{Digest, Sha256};
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 2;
+pub const FORMAT_VERSION: u16 = 3;
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they
@@ -25,10 +25,17 @@ const CHECKSUM_LEN: usize = 8;
 pub struct Snapshot {
     /// Life-cycle state bits.
     pub state: u8,
-    /// Every variable's value, by value reference.
+    /// Every input's and parameter's value, by value reference (outputs' slots unused).
     pub values: Vec<f64>,
-    /// Time derivatives of the fluid velocity inputs \[m/s²\].
-    pub input_derivatives: [f64; 3],
+    /// Particle position \[m\]. Added in format version 3, with `velocity` and `steps` (they
+    /// were among `values` before).
+    pub position: [f64; 3],
+    /// Particle velocity \[m/s\].
+    pub velocity: [f64; 3],
+    /// Internal steps accepted in the last fmi2DoStep.
+    pub steps: u64,
+    /// Time derivatives of the fluid velocity inputs \[m/s²\], where the master gave them.
+    pub input_derivatives: [Option<f64>; 3],
     /// Start time \[s\].
     pub start_time: f64,
     /// Current time \[s\].
@@ -125,7 +132,10 @@ mod tests {
         Snapshot {
             state: 4,
             values: vec![1.0, -2.5, f64::MIN_POSITIVE, 3e300],
-            input_derivatives: [0.0, 1.0, -1.0],
+            position: [0.5, -0.0, 1e-300],
+            velocity: [2.0, 0.0, -1.0],
+            steps: 7,
+            input_derivatives: [None, Some(1.0), Some(-1.0)],
             start_time: 0.0,
             time: 0.25,
             stop_time: Some(1.0),
@@ -174,8 +184,8 @@ mod tests {
 
     #[test]
     fn refuses_the_previous_format_version() {
-        // Version-1 bytes had no carried force: re-stamped with version 1 and a valid checksum,
-        // the bytes must be refused for their version, not misread.
+        // Version-2 bytes kept the motion among the values: re-stamped with the previous version
+        // and a valid checksum, the bytes must be refused for their version, not misread.
         let mut bytes = encode(&sample(), "{g}");
         bytes[MAGIC.len()..MAGIC.len() + 2].copy_from_slice(&(FORMAT_VERSION - 1).to_le_bytes());
         let body = bytes.len() - CHECKSUM_LEN;
@@ -183,107 +193,6 @@ mod tests {
         bytes[body..].copy_from_slice(&sum);
         let err = decode(&bytes, "{g}").unwrap_err();
         assert!(err.contains(&format!("format version {}", FORMAT_VERSION - 1)), "{err}");
-    }
-
-    mod instance_states {
-        //! The carried velocity-Verlet force through the instance's get/set/serialize path.
-        use super::super::*;
-        use crate::model::instance::Instance;
-        use crate::model::logging::{LogCategory, LogSink, Status};
-        use crate::model::variables::Var;
-        use crate::solver::MethodKind;
-
-        struct Quiet;
-        impl LogSink for Quiet {
-            fn log(&self, _: Status, _: LogCategory, _: &str) {}
-        }
-
-        /// A power of two, so that a communication step is exactly K internal steps.
-        const H: f64 = 1.0 / 4096.0;
-        const STEP: f64 = 16.0 * H;
-
-        /// An initialized instance: velocity Verlet with step H, a grain thrown into a slanted
-        /// updraft with gravity.
-        fn thrown_grain() -> Instance {
-            let mut i = Instance::new(crate::description::guid(), false, Box::new(Quiet));
-            i.setup_experiment(None, 0.0, None).unwrap();
-            i.enter_initialization_mode().unwrap();
-            i.set_integer(&[Var::SolverMethod as u32], &[MethodKind::VelocityVerlet as i32]).unwrap();
-            i.set_boolean(&[Var::GravityEnabled as u32], &[true]).unwrap();
-            let reals = [
-                (Var::SolverStep, H),
-                (Var::FluidVelocityX, 0.3),
-                (Var::FluidVelocityZ, 0.4),
-                (Var::InitialVelocityX, 1.0),
-                (Var::InitialVelocityY, 0.5),
-                (Var::InitialVelocityZ, -0.5),
-            ];
-            for (var, value) in reals {
-                i.set_real(&[var as u32], &[value]).unwrap();
-            }
-            i.exit_initialization_mode().unwrap();
-            i
-        }
-
-        /// Position and velocity bits after `n` more communication steps.
-        fn future(i: &mut Instance, n: usize) -> Vec<u64> {
-            let mut out = Vec::new();
-            for _ in 0..n {
-                let t = i.last_successful_time();
-                assert_eq!(i.do_step(t, STEP).unwrap(), Status::Ok);
-                let s = i.snapshot();
-                out.extend(s.values[Var::PositionX as usize..Var::VelocityZ as usize + 1].iter().map(|v| v.to_bits()));
-            }
-            out
-        }
-
-        #[test]
-        fn a_state_holds_the_carried_force_and_replays_a_bit_identical_future() {
-            let mut i = thrown_grain();
-            assert_eq!(i.snapshot().solver_carried_acceleration, None, "initialization starts fresh");
-            future(&mut i, 2);
-            let state = i.snapshot();
-            assert!(state.solver_carried_acceleration.is_some_and(|a| a.iter().all(|c| c.is_finite())));
-            let expected = future(&mut i, 3);
-            // The same instance, restored.
-            i.restore(&state).unwrap();
-            assert_eq!(future(&mut i, 3), expected);
-            // A fresh instance, from the bytes.
-            let bytes = encode(&state, crate::description::guid());
-            let mut fresh = Instance::new(crate::description::guid(), false, Box::new(Quiet));
-            fresh.restore(&decode(&bytes, crate::description::guid()).unwrap()).unwrap();
-            assert_eq!(future(&mut fresh, 3), expected);
-            // Without the carried force the future differs: the field is what makes it identical.
-            let mut forgotten = thrown_grain();
-            forgotten.restore(&Snapshot { solver_carried_acceleration: None, ..state.clone() }).unwrap();
-            assert_ne!(future(&mut forgotten, 3), expected);
-            // Reset starts fresh again.
-            i.reset().unwrap();
-            assert_eq!(i.snapshot().solver_carried_acceleration, None);
-        }
-
-        #[test]
-        fn a_non_finite_or_misplaced_carried_force_is_refused_and_changes_nothing() {
-            let mut i = thrown_grain();
-            future(&mut i, 1);
-            let good = i.snapshot();
-            let carried = good.solver_carried_acceleration.unwrap();
-            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                let mut a = carried;
-                a[1] = bad;
-                let s = Snapshot { solver_carried_acceleration: Some(a), ..good.clone() };
-                let err = i.restore(&s).unwrap_err();
-                assert!(err.message.contains("carried"), "{}", err.message);
-                assert_eq!(i.snapshot(), good, "a refused state changed the instance");
-            }
-            // A carried force for a method that carries none.
-            let mut values = good.values.clone();
-            values[Var::SolverMethod as usize] = MethodKind::Rk4 as i64 as f64;
-            let s = Snapshot { values, ..good.clone() };
-            let err = i.restore(&s).unwrap_err();
-            assert!(err.message.contains("rk4"), "{}", err.message);
-            assert_eq!(i.snapshot(), good);
-        }
     }
 
     #[test]

@@ -9,6 +9,11 @@
 //!
 //! The second form has no division by Re, so it is branch-free and exact in the Stokes limit
 //! Re → 0 (k → 6π·μf·r).
+//!
+//! A scene may choose another [`DragLaw`]: plain Stokes drag, or Schiller–Naumann capped at
+//! Cd = 0.424 above Re = 1000 (the Newton regime, as OpenFOAM's `sphereDrag` caps it; OpenFOAM
+//! uses the Putnam correlation below Re = 1000, this law keeps Schiller–Naumann there). With the
+//! Cunningham slip correction the whole coefficient is divided by Cc.
 
 use std::f64::consts::PI;
 
@@ -18,6 +23,71 @@ use super::{Fluid, Particle, Vec3, safe_norm};
 pub const SN_COEFFICIENT: f64 = 0.15;
 /// The Schiller–Naumann Reynolds exponent (0.687).
 pub const SN_EXPONENT: f64 = 0.687;
+/// Above this Reynolds number [`DragLaw::SchillerNaumannCapped`] holds Cd at [`CAPPED_CD`].
+pub const CAP_REYNOLDS: f64 = 1000.0;
+/// The drag coefficient of [`DragLaw::SchillerNaumannCapped`] above [`CAP_REYNOLDS`].
+pub const CAPPED_CD: f64 = 0.424;
+
+/// Which correlation gives k(|w|) = 6π·μf·r·(1 + q(Re)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DragLaw {
+    /// q = 0.15·Re^0.687 (LAMMPS `fix viscous/nonlinear`; the default).
+    SchillerNaumann,
+    /// q = 0: Stokes drag, k = 6π·μf·r.
+    Stokes,
+    /// Schiller–Naumann up to Re = 1000, Cd = 0.424 above (Cd·Re/24 = 1 + q).
+    SchillerNaumannCapped,
+}
+
+impl DragLaw {
+    /// Every law, as a scene names them.
+    pub const ALL: [DragLaw; 3] = [DragLaw::SchillerNaumann, DragLaw::Stokes, DragLaw::SchillerNaumannCapped];
+
+    /// The name a scene file uses (`effects.drag.law`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            DragLaw::SchillerNaumann => "schiller_naumann",
+            DragLaw::Stokes => "stokes",
+            DragLaw::SchillerNaumannCapped => "schiller_naumann_capped",
+        }
+    }
+
+    /// The correction q(Re) in k = 6π·μf·r·(1 + q).
+    #[inline]
+    pub fn correction(self, reynolds: f64) -> f64 {
+        match self {
+            DragLaw::SchillerNaumann => SN_COEFFICIENT * reynolds.powf(SN_EXPONENT),
+            DragLaw::Stokes => 0.0,
+            DragLaw::SchillerNaumannCapped if reynolds > CAP_REYNOLDS => CAPPED_CD / 24.0 * reynolds - 1.0,
+            DragLaw::SchillerNaumannCapped => SN_COEFFICIENT * reynolds.powf(SN_EXPONENT),
+        }
+    }
+
+    /// α = d ln k / d ln |w| at Reynolds number `reynolds` with correction `q`: the anisotropy of
+    /// the drag Jacobian d(k·w)/dw = k·(I + α·ŵŵᵀ).
+    #[inline]
+    pub fn anisotropy(self, reynolds: f64, q: f64) -> f64 {
+        match self {
+            DragLaw::SchillerNaumann => SN_EXPONENT * q / (1.0 + q),
+            DragLaw::Stokes => 0.0,
+            // k ∝ Re: the force grows with |w|².
+            DragLaw::SchillerNaumannCapped if reynolds > CAP_REYNOLDS => 1.0,
+            DragLaw::SchillerNaumannCapped => SN_EXPONENT * q / (1.0 + q),
+        }
+    }
+}
+
+/// The Cunningham slip correction factor Cc = 1 + Kn·(1.257 + 0.4·e^(−1.1/Kn)), Kn = λ/r
+/// (Davies 1945), for mean free path `lambda` \[m\] and particle radius `radius` \[m\].
+///
+/// Kn = 0 (λ = 0) gives exactly 1: the continuum limit.
+pub fn cunningham_factor(lambda: f64, radius: f64) -> f64 {
+    let kn = lambda / radius;
+    if kn == 0.0 {
+        return 1.0;
+    }
+    1.0 + kn * (1.257 + 0.4 * (-1.1 / kn).exp())
+}
 
 /// The drag law of one particle in one fluid, with its constants folded once.
 ///
@@ -25,7 +95,9 @@ pub const SN_EXPONENT: f64 = 0.687;
 /// one per communication step (the fluid properties are inputs and may change between steps).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DragModel {
-    /// Stokes drag coefficient 6π·μf·r \[kg/s\].
+    /// The correlation.
+    pub law: DragLaw,
+    /// Stokes drag coefficient 6π·μf·r \[kg/s\] (divided by the slip correction Cc, if any).
     pub stokes_coefficient: f64,
     /// Re per unit slip speed, 2r·ρf/μf \[s/m\].
     pub reynolds_per_speed: f64,
@@ -44,12 +116,15 @@ pub struct DragEvaluation {
     pub correction: f64,
     /// k = 6π·μf·r·(1 + q) \[kg/s\]; the force is −k·w.
     pub coefficient: f64,
+    /// The correlation that gave it.
+    pub law: DragLaw,
 }
 
 impl DragModel {
-    /// The drag law for `particle` in `fluid`, accelerating the particle's own mass.
+    /// The Schiller–Naumann law for `particle` in `fluid`, accelerating the particle's own mass.
     pub fn new(particle: &Particle, fluid: &Fluid) -> Self {
         Self {
+            law: DragLaw::SchillerNaumann,
             stokes_coefficient: 6.0 * PI * fluid.viscosity * particle.radius,
             reynolds_per_speed: 2.0 * particle.radius * fluid.density / fluid.viscosity,
             inverse_mass: 1.0 / particle.mass(),
@@ -61,8 +136,14 @@ impl DragModel {
     pub fn evaluate(&self, w: &Vec3) -> DragEvaluation {
         let speed = safe_norm(w);
         let reynolds = self.reynolds_per_speed * speed;
-        let correction = SN_COEFFICIENT * reynolds.powf(SN_EXPONENT);
-        DragEvaluation { speed, reynolds, correction, coefficient: self.stokes_coefficient * (1.0 + correction) }
+        let correction = self.law.correction(reynolds);
+        DragEvaluation {
+            speed,
+            reynolds,
+            correction,
+            coefficient: self.stokes_coefficient * (1.0 + correction),
+            law: self.law,
+        }
     }
 
     /// Drag force on the particle, −k(|w|)·w \[N\].
@@ -84,12 +165,13 @@ impl DragEvaluation {
         self.coefficient * inverse_mass
     }
 
-    /// Anisotropy α = 0.687·q/(1 + q) of the drag Jacobian.
+    /// Anisotropy α = d ln k / d ln |w| of the drag Jacobian (0.687·q/(1 + q) for
+    /// Schiller–Naumann).
     ///
     /// d(k(|w|)·w)/dw = k·(I + α·ŵŵᵀ): the drag stiffens along the slip direction as Re grows.
     #[inline]
     pub fn anisotropy(&self) -> f64 {
-        SN_EXPONENT * self.correction / (1.0 + self.correction)
+        self.law.anisotropy(self.reynolds, self.correction)
     }
 }
 
@@ -137,6 +219,46 @@ mod tests {
         assert!(tiny.x <= 0.0 && tiny.x.abs() < 1e-300);
         let huge = law.force(&Vec3::new(1e6, 0.0, 0.0));
         assert!(huge.iter().all(|c| c.is_finite()) && huge.x < 0.0);
+    }
+
+    #[test]
+    fn every_law_has_the_anisotropy_of_a_finite_difference_of_its_force() {
+        let (p, f) = sand_in_air();
+        // Re per m/s is 2r·ρf/μ = 6.67 here: 2 m/s is Re ≈ 13, 300 m/s is Re ≈ 2000 (capped).
+        for law in DragLaw::ALL {
+            let model = DragModel { law, ..DragModel::new(&p, &f) };
+            for speed in [0.3, 2.0, 300.0] {
+                let g = |s: f64| model.evaluate(&Vec3::new(0.0, s, 0.0)).coefficient * s;
+                let dh = 1e-6 * speed;
+                let along = (g(speed + dh) - g(speed - dh)) / (2.0 * dh);
+                let e = model.evaluate(&Vec3::new(0.0, speed, 0.0));
+                let want = e.coefficient * (1.0 + e.anisotropy());
+                assert!((along / want - 1.0).abs() < 1e-7, "{law:?} at {speed} m/s: {along} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn stokes_is_linear_and_the_cap_holds_cd_at_0_424_above_re_1000() {
+        let (p, f) = sand_in_air();
+        let stokes = DragModel { law: DragLaw::Stokes, ..DragModel::new(&p, &f) };
+        let w = Vec3::new(0.0, 0.0, 50.0);
+        assert_eq!(stokes.force(&w), -6.0 * PI * f.viscosity * p.radius * w);
+        let capped = DragModel { law: DragLaw::SchillerNaumannCapped, ..DragModel::new(&p, &f) };
+        let sn = DragModel::new(&p, &f);
+        for speed in [1.0, 100.0, 149.0] {
+            // Re < 1000: Schiller–Naumann.
+            let w = Vec3::new(speed, 0.0, 0.0);
+            assert_eq!(capped.force(&w), sn.force(&w), "{speed}");
+        }
+        for speed in [151.0, 1e3, 1e5] {
+            let w = Vec3::new(0.0, -speed, 0.0);
+            let re = f.density * speed * 2.0 * p.radius / f.viscosity;
+            assert!(re > 1000.0);
+            let expected = -0.5 * 0.424 * f.density * PI * p.radius * p.radius * speed * w;
+            let got = capped.force(&w);
+            assert!((got - expected).norm() <= 1e-13 * expected.norm(), "{speed}: {got:?} vs {expected:?}");
+        }
     }
 
     #[test]

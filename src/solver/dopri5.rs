@@ -100,14 +100,14 @@ impl Method for Dopri5 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::{BodyForces, Particle};
+    use crate::physics::{Forces, Particle};
     use crate::solver::test_support::{air, decelerating_speed, observed_orders};
 
     #[test]
     fn fixed_steps_converge_with_order_five() {
         // A 20 µm grain (τ ≈ 13 ms) over 0.1 s: steps from τ/2 down to τ/16, in the asymptotic range.
         let problem =
-            Problem::new(&Particle { radius: 20e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+            Problem::new(&Particle { radius: 20e-6, density: 2650.0 }, &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let t_end = 0.1;
         let exact = decelerating_speed(&problem, 2.0, t_end);
         let errors: Vec<f64> = [16, 32, 64, 128]

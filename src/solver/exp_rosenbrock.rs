@@ -236,7 +236,7 @@ impl Method for ExponentialRosenbrock {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::{BodyForces, Particle};
+    use crate::physics::{Forces, Particle};
     use crate::solver::test_support::{air, decelerating_speed};
 
     fn sand(radius: f64) -> Particle {
@@ -245,7 +245,7 @@ mod tests {
 
     #[test]
     fn fixed_steps_converge_with_order_four() {
-        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem = Problem::new(&sand(50e-6), &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let w0 = 2.0;
         let t_end = 0.05;
         let exact = decelerating_speed(&problem, w0, t_end);
@@ -266,7 +266,7 @@ mod tests {
 
     #[test]
     fn exprb54s4_fixed_steps_converge_with_order_five() {
-        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem = Problem::new(&sand(50e-6), &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let (w0, t_end) = (2.0, 0.2);
         let exact = decelerating_speed(&problem, w0, t_end);
         let errors: Vec<f64> = [2, 4, 8, 16]
@@ -287,7 +287,7 @@ mod tests {
 
     #[test]
     fn adaptive_steps_meet_the_tolerance_on_the_closed_form() {
-        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem = Problem::new(&sand(50e-6), &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         for &tol in &[1e-6, 1e-9, 1e-11] {
             let mut method = ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, tol);
             let mut state = State { position: Vec3::zeros(), velocity: Vec3::new(0.0, 3.0, 0.0) };
@@ -307,7 +307,7 @@ mod tests {
         let particle = sand(0.1e-6);
         let fluid = air();
         let g = Vec3::new(0.0, 0.0, -9.80665);
-        let body = BodyForces { gravity: Some(g), buoyancy: true };
+        let body = Forces { gravity: Some(g), buoyancy: true, ..Forces::DRAG_ONLY };
         let problem = Problem::new(&particle, &fluid, &body, Vec3::zeros());
         let tau = particle.stokes_time(fluid.viscosity);
         let h = 1e9 * tau;
@@ -332,7 +332,7 @@ mod tests {
 
     #[test]
     fn rest_in_still_fluid_stays_exactly_at_rest() {
-        let problem = Problem::new(&sand(50e-6), &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem = Problem::new(&sand(50e-6), &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let mut method = ExponentialRosenbrock::new(RosenbrockScheme::Exprb43, 1e-9);
         let start = State { position: Vec3::new(1.0, 2.0, 3.0), velocity: Vec3::zeros() };
         let mut state = start;

@@ -173,13 +173,13 @@ impl Method for FixedStep {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::{BodyForces, Particle};
+    use crate::physics::{Forces, Particle};
     use crate::solver::test_support::{air, decelerating_speed, observed_orders};
 
     /// Velocity error of `scheme` at fixed step `h` on the closed-form deceleration.
     fn error(scheme: Scheme, h: f64) -> f64 {
         let problem =
-            Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+            Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let mut method = FixedStep::new(scheme, Some(h));
         let start = State { position: Vec3::zeros(), velocity: Vec3::new(2.0, 0.0, 0.0) };
         let t_end = 0.064;
@@ -208,7 +208,7 @@ mod tests {
     fn a_fixed_step_beyond_the_stability_limit_is_refused_and_an_automatic_one_sub_steps() {
         // A 1 µm grain: τ ≈ 8 ms, so a 0.1 s step is far past 2τ.
         let particle = Particle { radius: 1e-6, density: 2650.0 };
-        let problem = Problem::new(&particle, &air(), &BodyForces::NONE, Vec3::zeros());
+        let problem = Problem::new(&particle, &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let start = State { position: Vec3::zeros(), velocity: Vec3::new(0.1, 0.0, 0.0) };
         for scheme in [Scheme::ExplicitEuler, Scheme::VelocityVerlet, Scheme::Rk4] {
             let mut fixed = FixedStep::new(scheme, Some(0.1));
@@ -231,7 +231,7 @@ mod tests {
     fn thrown_grain() -> (Problem, State) {
         let mut fluid = air();
         fluid.velocity = Vec3::new(0.3, -0.2, 0.4);
-        let gravity = BodyForces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), buoyancy: false };
+        let gravity = Forces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), ..Forces::DRAG_ONLY };
         let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &fluid, &gravity, Vec3::zeros());
         (problem, State { position: Vec3::new(0.1, 0.2, 0.3), velocity: Vec3::new(1.0, 0.5, -0.5) })
     }
@@ -319,7 +319,7 @@ mod tests {
         }
         // A refused step (past the stability limit) leaves the carried force as it was.
         let before = restored.carried_acceleration();
-        let tiny = Problem::new(&Particle { radius: 1e-7, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+        let tiny = Problem::new(&Particle { radius: 1e-7, density: 2650.0 }, &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         let mut refused = Integrator::new(MethodKind::VelocityVerlet, 1e-9, Some(0.1));
         refused.set_carried_acceleration(before);
         assert!(matches!(refused.advance(&tiny, &middle, 0.1), Err(SolveError::Unstable { .. })));

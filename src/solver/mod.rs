@@ -24,7 +24,7 @@ pub mod phi;
 pub mod stats;
 
 use crate::decimal::{Decimal, Decimals};
-use crate::physics::{BodyForces, DragModel, Fluid, Particle, Vec3};
+use crate::physics::{DragModel, Fluid, Forces, Linearised, Particle, Vec3};
 
 #[cfg(test)]
 pub(crate) mod test_support {
@@ -89,15 +89,11 @@ pub struct Problem {
 }
 
 impl Problem {
-    /// The problem of `particle` in `fluid` under `body` forces, with the fluid velocity
-    /// changing at `fluid_acceleration` over the step.
-    pub fn new(particle: &Particle, fluid: &Fluid, body: &BodyForces, fluid_acceleration: Vec3) -> Self {
-        Self {
-            drag: DragModel::new(particle, fluid),
-            forcing: body.acceleration(particle, fluid) - fluid_acceleration,
-            fluid_velocity: fluid.velocity,
-            fluid_acceleration,
-        }
+    /// The problem of `particle` in `fluid` under `forces`, with the fluid velocity changing at
+    /// `fluid_acceleration` (a_f) over the step.
+    pub fn new(particle: &Particle, fluid: &Fluid, forces: &Forces, fluid_acceleration: Vec3) -> Self {
+        let Linearised { drag, forcing } = forces.linearise(particle, fluid, fluid_acceleration);
+        Self { drag, forcing, fluid_velocity: fluid.velocity, fluid_acceleration }
     }
 
     /// Fluid velocity at local time `s` after the start of the step.
@@ -444,7 +440,7 @@ mod tests {
         let mut fluid = air();
         fluid.velocity = Vec3::new(1.0, 2.0, 3.0);
         let problem =
-            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &fluid, &BodyForces::NONE, Vec3::zeros());
+            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &fluid, &Forces::DRAG_ONLY, Vec3::zeros());
         let state = |w: Vec3| State { position: Vec3::zeros(), velocity: fluid.velocity + w };
         // 1e-120 of the largest component: dropped (the velocity component becomes the fluid's).
         let settled = problem.without_negligible_slip(&state(Vec3::new(0.5, 0.5e-120, -0.25)), 0.0);
@@ -455,7 +451,7 @@ mod tests {
         // Every component tiny, even subnormal: nothing is dropped.
         let tiny = State { position: Vec3::zeros(), velocity: Vec3::new(1e-320, 3e-321, 0.0) };
         let at_rest =
-            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &air(), &BodyForces::NONE, Vec3::zeros());
+            Problem::new(&Particle { radius: 1e-5, density: 2650.0 }, &air(), &Forces::DRAG_ONLY, Vec3::zeros());
         assert_eq!(at_rest.without_negligible_slip(&tiny, 0.0), tiny);
     }
 }

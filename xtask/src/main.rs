@@ -1,10 +1,16 @@
 //! Builds and packages the FMU.
 //!
 //! ```text
-//! cargo xtask package [--plain]   build the library and write target/fmu/ParticleDrag.fmu
-//! cargo xtask description         rewrite the checked-in modelDescription/modelDescription.xml
-//! cargo xtask variables           print the README's variable table (Markdown)
+//! cargo xtask package [--plain]           build the library and write target/fmu/ParticleDrag.fmu
+//! cargo xtask scene FILE... [--plain]     build each scene file into target/fmu/<model name>.fmu
+//! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
+//! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
 //! ```
+//!
+//! Every FMU holds the same shared library, named after the scene's model name (as FMI requires:
+//! binaries/linux64/<modelIdentifier>.so), and the scene file itself as `resources/scene.toml`,
+//! which the library reads at fmi2Instantiate. The default `ParticleDrag.fmu` is the scene
+//! `examples/scenes/particle-drag.toml`.
 //!
 //! By default the library is built with cargo-zigbuild for `x86_64-unknown-linux-gnu.2.17`,
 //! so that it needs nothing newer than glibc 2.17 and loads on every Linux a master still runs
@@ -16,7 +22,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use particle_drag_fmu::{MODEL_IDENTIFIER, description, docs};
+use particle_drag_fmu::description::Description;
+use particle_drag_fmu::docs;
+use particle_drag_fmu::model::layout::Layout;
+use particle_drag_fmu::scene::{DEFAULT_SCENE_FILE, Scene};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -79,37 +88,88 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
     Ok(())
 }
 
-fn package(plain: bool) -> Result<PathBuf, String> {
-    let so = build_library(plain)?;
-    let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+/// The scene in `path` (relative to the workspace or absolute), with its layout and description.
+fn load(path: &Path) -> Result<(Scene, Layout, Description), String> {
+    let full = if path.is_absolute() { path.to_path_buf() } else { root().join(path) };
+    let text = fs::read_to_string(&full).map_err(|e| format!("{}: {e}", path.display()))?;
+    let scene = Scene::parse(&path.display().to_string(), &text).map_err(|e| e.to_string())?;
+    let layout = Layout::build(&scene).map_err(|e| e.to_string())?;
+    let description = Description::of(&layout);
+    Ok((scene, layout, description))
+}
+
+/// Writes the FMU of the scene in `path` around the shared library `library`.
+fn package_scene(path: &Path, library: &[u8]) -> Result<PathBuf, String> {
+    let (scene, layout, description) = load(path)?;
     let entries = vec![
-        ("modelDescription.xml".to_string(), description::model_description().as_bytes().to_vec()),
-        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library),
-        ("documentation/index.html".to_string(), docs::index_html().into_bytes()),
+        ("modelDescription.xml".to_string(), description.xml.as_bytes().to_vec()),
+        (format!("binaries/linux64/{}.so", layout.name), library.to_vec()),
+        ("documentation/index.html".to_string(), docs::index_html(&layout, &description).into_bytes()),
+        ("resources/scene.toml".to_string(), scene.text.into_bytes()),
     ];
     let dir = target_dir().join("fmu");
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let fmu = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let fmu = dir.join(format!("{}.fmu", layout.name));
     write_zip(&fmu, &entries)?;
     Ok(fmu)
 }
 
+/// Builds the library once and packages every scene in `paths`.
+fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
+    let so = build_library(plain)?;
+    let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    for path in paths {
+        println!("wrote {}", package_scene(path, &library)?.display());
+    }
+    Ok(())
+}
+
+/// Every example scene, in name order.
+fn example_scenes() -> Result<Vec<PathBuf>, String> {
+    let dir = root().join("examples/scenes");
+    let mut scenes: Vec<PathBuf> = fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    scenes.sort();
+    Ok(scenes)
+}
+
+/// The checked-in description of a scene: `modelDescription/modelDescription.xml` for the
+/// default scene (the path it always had), `modelDescription/<model name>.xml` for the others.
+fn checked_in_description(layout: &Layout) -> PathBuf {
+    let file =
+        if layout.name == "ParticleDrag" { "modelDescription.xml".to_string() } else { format!("{}.xml", layout.name) };
+    root().join("modelDescription").join(file)
+}
+
+fn write_descriptions() -> Result<(), String> {
+    for path in example_scenes()? {
+        let (_, layout, description) = load(&path)?;
+        let out = checked_in_description(&layout);
+        fs::write(&out, &description.xml).map_err(|e| format!("{}: {e}", out.display()))?;
+        println!("wrote {}", out.display());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("package") => package(args.iter().any(|a| a == "--plain")).map(|p| println!("wrote {}", p.display())),
-        Some("description") => {
-            let path = root().join("modelDescription/modelDescription.xml");
-            fs::write(&path, description::model_description())
-                .map(|_| println!("wrote {}", path.display()))
-                .map_err(|e| e.to_string())
-        }
-        Some("variables") => {
-            print!("{}", docs::variable_table_markdown());
-            Ok(())
-        }
-        _ => Err("usage: cargo xtask package [--plain] | description | variables".into()),
-    };
+    let plain = args.iter().any(|a| a == "--plain");
+    let files: Vec<PathBuf> = args.iter().skip(1).filter(|a| !a.starts_with("--")).map(PathBuf::from).collect();
+    let result =
+        match args.first().map(String::as_str) {
+            Some("package") => package(&[PathBuf::from(DEFAULT_SCENE_FILE)], plain),
+            Some("scene") if !files.is_empty() => package(&files, plain),
+            Some("description") => write_descriptions(),
+            Some("variables") => {
+                let path = files.first().cloned().unwrap_or_else(|| PathBuf::from(DEFAULT_SCENE_FILE));
+                load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
+            }
+            _ => Err("usage: cargo xtask package [--plain] | scene FILE... [--plain] | description | variables [FILE]"
+                .into()),
+        };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -1,0 +1,340 @@
+//! Scenes: which effects act on the particle, with which start values, and which outputs the
+//! FMU has — read from a TOML file.
+//!
+//! A scene is parsed in two stages. [`schema`] reads the TOML through serde (unknown keys and
+//! wrong types are refused there, with the line and the key), and [`Scene::parse`] turns it
+//! into a [`Scene`]: defaults filled in, names looked up, and the rules between effects checked
+//! (buoyancy needs gravity). The start values keep their place in the file, so that the model
+//! layout built from the scene ([`crate::model::layout`]) can check each one against the domain
+//! of its variable and name the line of a value it refuses.
+//!
+//! The scene the default `ParticleDrag.fmu` is built from is [`DEFAULT_SCENE`].
+
+mod domain;
+mod error;
+pub mod schema;
+
+use std::ops::Range;
+
+pub use domain::Domain;
+pub use error::SceneError;
+use error::Source;
+
+use crate::physics::DragLaw;
+use crate::solver::MethodKind;
+
+/// The scene of the default `ParticleDrag.fmu`: drag, with gravity and buoyancy switchable by
+/// parameters and off at the start, every output.
+pub const DEFAULT_SCENE: &str = include_str!("../../examples/scenes/particle-drag.toml");
+
+/// The file name under which [`DEFAULT_SCENE`] is reported.
+pub const DEFAULT_SCENE_FILE: &str = "examples/scenes/particle-drag.toml";
+
+/// A value from the scene, with its byte span in the file (`None` for a default).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Located<T> {
+    /// The value.
+    pub value: T,
+    /// Where it is written, if it is.
+    pub span: Option<Range<usize>>,
+}
+
+impl<T> Located<T> {
+    fn new(value: Option<toml::Spanned<T>>, default: T) -> Self {
+        match value {
+            Some(v) => {
+                let span = Some(v.span());
+                Located { value: v.into_inner(), span }
+            }
+            None => Located { value: default, span: None },
+        }
+    }
+}
+
+/// Start values of the fluid inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FluidStart {
+    /// ρf \[kg/m³\] (default 1.2: air).
+    pub density: Located<f64>,
+    /// μf \[Pa·s\] (default 1.8e-5: air).
+    pub viscosity: Located<f64>,
+    /// u_f \[m/s\] (default at rest).
+    pub velocity: Located<[f64; 3]>,
+}
+
+/// Start values of the particle parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParticleStart {
+    /// r \[m\] (default 50 µm).
+    pub radius: Located<f64>,
+    /// ρp \[kg/m³\] (default 2650: quartz sand).
+    pub density: Located<f64>,
+    /// Position at the start time \[m\] (default the origin).
+    pub initial_position: Located<[f64; 3]>,
+    /// Velocity at the start time \[m/s\] (default at rest).
+    pub initial_velocity: Located<[f64; 3]>,
+}
+
+/// Start values of the solver parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolverStart {
+    /// The integration method (default exponential_rosenbrock).
+    pub method: MethodKind,
+    /// Relative tolerance (default 1e-9).
+    pub tolerance: Located<f64>,
+    /// Fixed internal step \[s\] (default 0: one per communication step).
+    pub step: Located<f64>,
+}
+
+/// Gravity, as the scene declares it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GravityEffect {
+    /// Start value of `gravity.x|y|z` \[m/s²\] (default standard gravity along −z).
+    pub acceleration: Located<[f64; 3]>,
+    /// Start value of the `gravity.enabled` parameter, when the scene declares one.
+    pub switch: Option<bool>,
+}
+
+/// The effects a scene calls for. Drag always acts; everything else only where declared.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Effects {
+    /// The drag law.
+    pub drag: DragLaw,
+    /// m·g.
+    pub gravity: Option<GravityEffect>,
+    /// −ρf·V·g (needs gravity); the start value of `buoyancy.enabled` when it is switchable.
+    pub buoyancy: Option<Option<bool>>,
+    /// ρf·V·Du_f/Dt.
+    pub pressure_gradient: bool,
+    /// C_vm·ρf·V·(Du_f/Dt − dv/dt): the start value of `added_mass.coefficient`.
+    pub added_mass: Option<Located<f64>>,
+    /// Drag divided by the Cunningham factor: the start value of
+    /// `slip_correction.mean_free_path` \[m\].
+    pub slip_correction: Option<Located<f64>>,
+}
+
+impl Effects {
+    /// Whether the scene needs the fluid acceleration Du_f/Dt (inputs `fluid.acceleration.*`).
+    pub fn needs_fluid_acceleration(&self) -> bool {
+        self.pressure_gradient || self.added_mass.is_some()
+    }
+}
+
+/// The outputs a scene asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Outputs {
+    /// `particle.position.x|y|z`.
+    pub position: bool,
+    /// `particle.velocity.x|y|z`.
+    pub velocity: bool,
+    /// `particle.drag_force.x|y|z`.
+    pub drag_force: bool,
+    /// `particle.reynolds`.
+    pub reynolds: bool,
+    /// `solver.steps`.
+    pub solver_steps: bool,
+}
+
+impl Outputs {
+    /// Every output: what a scene without an `[outputs]` table has.
+    pub const ALL: Outputs =
+        Outputs { position: true, velocity: true, drag_force: true, reynolds: true, solver_steps: true };
+}
+
+/// The names the `[outputs]` table takes, per group.
+pub const PARTICLE_OUTPUTS: [&str; 4] = ["position", "velocity", "drag_force", "reynolds"];
+/// The names the `[outputs]` table takes in `solver`.
+pub const SOLVER_OUTPUTS: [&str; 1] = ["steps"];
+
+/// A checked scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// The file it came from, for messages.
+    pub file: String,
+    /// The TOML text as written; it travels in the FMU as `resources/scene.toml`.
+    pub text: String,
+    /// The model name (modelIdentifier).
+    pub name: String,
+    /// The model description's `description`, if the scene gives one.
+    pub description: Option<String>,
+    /// Fluid start values.
+    pub fluid: FluidStart,
+    /// Particle start values.
+    pub particle: ParticleStart,
+    /// Solver start values.
+    pub solver: SolverStart,
+    /// The effects.
+    pub effects: Effects,
+    /// The outputs.
+    pub outputs: Outputs,
+}
+
+/// Standard gravity \[m/s²\], the default of `effects.gravity.acceleration` along −z.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// The default added-mass coefficient: a sphere in potential flow.
+pub const DEFAULT_ADDED_MASS_COEFFICIENT: f64 = 0.5;
+/// The default mean free path \[m\]: air at 20 °C and 1 atm.
+pub const DEFAULT_MEAN_FREE_PATH: f64 = 6.65e-8;
+
+/// `name` as an item of `items`, or an error listing them.
+fn item<T: Copy>(
+    source: &Source,
+    key: &str,
+    value: Option<toml::Spanned<String>>,
+    default: T,
+    items: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T, SceneError> {
+    let Some(value) = value else { return Ok(default) };
+    items.iter().copied().find(|&i| name(i) == value.get_ref()).ok_or_else(|| {
+        let known: Vec<&str> = items.iter().map(|&i| name(i)).collect();
+        source.error(
+            Some(value.span()),
+            key,
+            format!("unknown value \"{}\" (one of: {})", value.get_ref(), known.join(", ")),
+        )
+    })
+}
+
+/// Whether `name` can be a modelIdentifier: a C identifier (it names the library's symbols'
+/// file and the `.fmu`).
+fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+impl Scene {
+    /// The scene in `text`, read from `file` (named in every error).
+    pub fn parse(file: &str, text: &str) -> Result<Scene, SceneError> {
+        let source = Source { file, text };
+        let raw: schema::SceneFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
+
+        let name = raw.model.name;
+        if !is_identifier(name.get_ref()) {
+            return Err(source.error(
+                Some(name.span()),
+                "model.name",
+                format!("\"{}\" is not a C identifier (letters, digits, _; not starting with a digit)", name.get_ref()),
+            ));
+        }
+
+        let f = raw.fluid;
+        let fluid = FluidStart {
+            density: Located::new(f.density, 1.2),
+            viscosity: Located::new(f.viscosity, 1.8e-5),
+            velocity: Located::new(f.velocity, [0.0; 3]),
+        };
+        let p = raw.particle;
+        let particle = ParticleStart {
+            radius: Located::new(p.radius, 50e-6),
+            density: Located::new(p.density, 2650.0),
+            initial_position: Located::new(p.initial_position, [0.0; 3]),
+            initial_velocity: Located::new(p.initial_velocity, [0.0; 3]),
+        };
+        let s = raw.solver;
+        let solver = SolverStart {
+            method: item(
+                &source,
+                "solver.method",
+                s.method,
+                MethodKind::ExponentialRosenbrock,
+                &MethodKind::ALL,
+                |m| m.name(),
+            )?,
+            tolerance: Located::new(s.tolerance, 1e-9),
+            step: Located::new(s.step, 0.0),
+        };
+
+        let e = raw.effects;
+        let drag = item(
+            &source,
+            "effects.drag.law",
+            e.drag.and_then(|d| d.law),
+            DragLaw::SchillerNaumann,
+            &DragLaw::ALL,
+            DragLaw::name,
+        )?;
+        let gravity = e.gravity.map(|g| {
+            let g = g.into_inner();
+            GravityEffect {
+                acceleration: Located::new(g.acceleration, [0.0, 0.0, -STANDARD_GRAVITY]),
+                switch: g.enabled,
+            }
+        });
+        if let Some(b) = &e.buoyancy
+            && gravity.is_none()
+        {
+            return Err(source.error(
+                Some(b.span()),
+                "effects.buoyancy",
+                "buoyancy (-rho_f*V*g) needs gravity: add an [effects.gravity] table",
+            ));
+        }
+        let effects = Effects {
+            drag,
+            gravity,
+            buoyancy: e.buoyancy.map(|b| b.into_inner().enabled),
+            pressure_gradient: e.pressure_gradient.is_some(),
+            added_mass: e.added_mass.map(|a| Located::new(a.into_inner().coefficient, DEFAULT_ADDED_MASS_COEFFICIENT)),
+            slip_correction: e
+                .slip_correction
+                .map(|s| Located::new(s.into_inner().mean_free_path, DEFAULT_MEAN_FREE_PATH)),
+        };
+
+        let outputs = match raw.outputs {
+            None => Outputs::ALL,
+            Some(table) => {
+                let table = table.into_inner();
+                let listed = |group: &str, names: &[toml::Spanned<String>], known: &[&str]| {
+                    for n in names {
+                        if !known.contains(&n.get_ref().as_str()) {
+                            return Err(source.error(
+                                Some(n.span()),
+                                &format!("outputs.{group}"),
+                                format!("unknown output \"{}\" (one of: {})", n.get_ref(), known.join(", ")),
+                            ));
+                        }
+                    }
+                    Ok(names.iter().map(|n| n.get_ref().clone()).collect::<Vec<String>>())
+                };
+                let particle_names = listed("particle", &table.particle, &PARTICLE_OUTPUTS)?;
+                let solver_names = listed("solver", &table.solver, &SOLVER_OUTPUTS)?;
+                let particle = |name: &str| particle_names.iter().any(|n| n == name);
+                let solver = |name: &str| solver_names.iter().any(|n| n == name);
+                Outputs {
+                    position: particle("position"),
+                    velocity: particle("velocity"),
+                    drag_force: particle("drag_force"),
+                    reynolds: particle("reynolds"),
+                    solver_steps: solver("steps"),
+                }
+            }
+        };
+
+        Ok(Scene {
+            file: file.to_string(),
+            text: text.to_string(),
+            name: name.into_inner(),
+            description: raw.model.description,
+            fluid,
+            particle,
+            solver,
+            effects,
+            outputs,
+        })
+    }
+
+    /// The scene of the default `ParticleDrag.fmu`.
+    pub fn default_scene() -> Scene {
+        Scene::parse(DEFAULT_SCENE_FILE, DEFAULT_SCENE).expect("the default scene is valid (a test checks it)")
+    }
+
+    /// An error about `key` at `span` of this scene's file.
+    pub fn error(&self, span: Option<Range<usize>>, key: &str, message: impl Into<String>) -> SceneError {
+        Source { file: &self.file, text: &self.text }.error(span, key, message)
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,159 @@
+//! The scene file as written: TOML read through serde, every key optional but `model.name`,
+//! unknown keys refused, every number kept with its place in the file for the checks that
+//! follow ([`super::Scene::parse`]).
+
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A number with its byte span in the file.
+pub type Number = Spanned<f64>;
+/// A 3-vector `[x, y, z]` with its byte span in the file.
+pub type Vector = Spanned<[f64; 3]>;
+
+/// The whole file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// `[model]`: names the FMU.
+    pub model: ModelSection,
+    /// `[fluid]`: start values of the fluid inputs.
+    #[serde(default)]
+    pub fluid: FluidSection,
+    /// `[particle]`: start values of the particle parameters.
+    #[serde(default)]
+    pub particle: ParticleSection,
+    /// `[solver]`: start values of the solver parameters.
+    #[serde(default)]
+    pub solver: SolverSection,
+    /// `[effects.*]`: what acts on the particle besides drag, and which drag law.
+    #[serde(default)]
+    pub effects: EffectsSection,
+    /// `[outputs]`: which outputs the FMU has.
+    pub outputs: Option<Spanned<OutputsSection>>,
+}
+
+/// `[model]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSection {
+    /// The model name: the modelIdentifier, the shared library's name and the `.fmu`'s name.
+    pub name: Spanned<String>,
+    /// One line for the model description's `description` attribute.
+    pub description: Option<String>,
+}
+
+/// `[fluid]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidSection {
+    /// ρf \[kg/m³\].
+    pub density: Option<Number>,
+    /// μf \[Pa·s\].
+    pub viscosity: Option<Number>,
+    /// u_f \[m/s\].
+    pub velocity: Option<Vector>,
+}
+
+/// `[particle]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleSection {
+    /// r \[m\].
+    pub radius: Option<Number>,
+    /// ρp \[kg/m³\].
+    pub density: Option<Number>,
+    /// Position at the start time \[m\].
+    pub initial_position: Option<Vector>,
+    /// Velocity at the start time \[m/s\].
+    pub initial_velocity: Option<Vector>,
+}
+
+/// `[solver]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverSection {
+    /// An item name of the `SolverMethod` enumeration.
+    pub method: Option<Spanned<String>>,
+    /// Relative tolerance of the error-controlled methods.
+    pub tolerance: Option<Number>,
+    /// Internal step of the fixed-step methods \[s\]; 0 = one per communication step.
+    pub step: Option<Number>,
+}
+
+/// `[effects]`: one optional table per effect.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EffectsSection {
+    /// `[effects.drag]`: the drag law (drag always acts).
+    pub drag: Option<DragSection>,
+    /// `[effects.gravity]`.
+    pub gravity: Option<Spanned<GravitySection>>,
+    /// `[effects.buoyancy]`.
+    pub buoyancy: Option<Spanned<SwitchSection>>,
+    /// `[effects.pressure_gradient]`.
+    pub pressure_gradient: Option<Spanned<EmptySection>>,
+    /// `[effects.added_mass]`.
+    pub added_mass: Option<Spanned<AddedMassSection>>,
+    /// `[effects.slip_correction]`.
+    pub slip_correction: Option<Spanned<SlipCorrectionSection>>,
+}
+
+/// `[effects.drag]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragSection {
+    /// An item name of [`crate::physics::DragLaw`].
+    pub law: Option<Spanned<String>>,
+}
+
+/// `[effects.gravity]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GravitySection {
+    /// g \[m/s²\]; the start value of the `gravity.x|y|z` parameters.
+    pub acceleration: Option<Vector>,
+    /// When given, the FMU has a Boolean parameter `gravity.enabled` with this start value.
+    pub enabled: Option<bool>,
+}
+
+/// A table whose one optional key declares a Boolean `<effect>.enabled` parameter.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwitchSection {
+    /// When given, the FMU has a Boolean parameter `<effect>.enabled` with this start value.
+    pub enabled: Option<bool>,
+}
+
+/// A table with no keys: the effect has no parameters.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EmptySection {}
+
+/// `[effects.added_mass]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AddedMassSection {
+    /// C_vm, the start value of `added_mass.coefficient` (default 0.5: a sphere).
+    pub coefficient: Option<Number>,
+}
+
+/// `[effects.slip_correction]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SlipCorrectionSection {
+    /// λ \[m\], the start value of `slip_correction.mean_free_path` (default 6.65e-8 m).
+    pub mean_free_path: Option<Number>,
+}
+
+/// `[outputs]`: the groups of outputs the FMU has. Without the table every output is there;
+/// with it, exactly the ones listed.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputsSection {
+    /// Of `position`, `velocity`, `drag_force`, `reynolds`.
+    #[serde(default)]
+    pub particle: Vec<Spanned<String>>,
+    /// Of `steps`.
+    #[serde(default)]
+    pub solver: Vec<Spanned<String>>,
+}
