@@ -117,10 +117,10 @@ impl Call {
             Call::Terminate => States::STEP_COMPLETE.or(States::STEP_FAILED),
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => READABLE,
             Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SETTABLE,
-            // A state taken after an error would restore the error: refuse it (FMI 2.0 section
-            // 2.1.3 speaks of states stored "in non-erroneous state").
-            Call::GetFMUstate => ANY_LIVE_OK,
-            Call::SetFMUstate
+            // The standard's table allows every FMU-state call in the Error state, fmi2GetFMUstate
+            // included (a state taken there restores the Error state: useful for diagnosis).
+            Call::GetFMUstate
+            | Call::SetFMUstate
             | Call::FreeFMUstate
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate
@@ -209,7 +209,7 @@ mod tests {
         for call in [Call::DoStep, Call::SetReal, Call::SetBoolean, Call::ExitInitializationMode, Call::Terminate] {
             assert!(!call.allowed_in().contains(States::ERROR), "{call:?}");
         }
-        for call in [Call::GetReal, Call::Reset, Call::FreeInstance] {
+        for call in [Call::GetReal, Call::Reset, Call::FreeInstance, Call::GetFMUstate, Call::SetFMUstate] {
             assert!(call.allowed_in().contains(States::ERROR), "{call:?}");
         }
     }
