@@ -166,3 +166,44 @@ fn packaged_documentation_describes_every_variable_and_method() {
     }
     assert!(html.contains(particle_drag_fmu::description::guid()));
 }
+
+#[test]
+fn every_example_scene_fmu_holds_the_same_library_under_its_own_name_and_its_scene() {
+    // One binary serves every scene, so the checks above on ParticleDrag.so hold for each.
+    let library = |zip: &mut zip::ZipArchive<std::fs::File>, name: &str| {
+        let mut bytes = Vec::new();
+        zip.by_name(name).unwrap_or_else(|e| panic!("{name}: {e}")).read_to_end(&mut bytes).unwrap();
+        bytes
+    };
+    let reference = library(&mut archive(), "binaries/linux64/ParticleDrag.so");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(root.join("examples/scenes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    scenes.sort();
+    for scene in scenes {
+        let text = std::fs::read_to_string(&scene).unwrap();
+        let parsed = particle_drag_fmu::scene::Scene::parse(&scene.display().to_string(), &text).unwrap();
+        let fmu = root.join("target/fmu").join(format!("{}.fmu", parsed.name));
+        let file = std::fs::File::open(&fmu)
+            .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask scene examples/scenes/*.toml`)", fmu.display()));
+        let mut zip = zip::ZipArchive::new(file).unwrap();
+        let mut names: Vec<String> = zip.file_names().map(str::to_string).collect();
+        names.sort();
+        let so = format!("binaries/linux64/{}.so", parsed.name);
+        let mut want = vec![
+            so.clone(),
+            "documentation/index.html".into(),
+            "modelDescription.xml".into(),
+            "resources/scene.toml".into(),
+        ];
+        want.sort();
+        assert_eq!(names, want, "{}", fmu.display());
+        assert!(library(&mut zip, &so) == reference, "{}: the library differs from ParticleDrag.so", fmu.display());
+        let mut packed = String::new();
+        zip.by_name("resources/scene.toml").unwrap().read_to_string(&mut packed).unwrap();
+        assert_eq!(packed, text, "{}: resources/scene.toml is not the scene file", fmu.display());
+    }
+}

@@ -2,8 +2,8 @@
 //!
 //! An instance runs one scene's [`Layout`]. Inputs and parameters live in `values`, indexed by
 //! value reference; the particle's motion lives in `motion`, whatever outputs the scene has.
-//! Every output is computed from the motion, the inputs and the parameters by
-//! [`Instance::output`], one arm per [`Quantity`]. FMU states are in [`super::fmu_states`].
+//! Every output is computed from the motion, the inputs and the parameters by one match on
+//! [`Computed`], the outputs' side of [`Quantity::computed`]. FMU states are in [`super::fmu_states`].
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -12,7 +12,7 @@ use crate::decimal::{Decimal, Decimals};
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 
-use super::layout::{Layout, Quantity, Variable};
+use super::layout::{Computed, Layout, Quantity, Variable};
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
 use super::snapshot::Snapshot;
@@ -307,28 +307,13 @@ impl Instance {
     /// call, which may ask for several of them.
     fn output(&self, quantity: Quantity, c: usize, drag: &mut Option<(Vec3, f64)>) -> f64 {
         let mut drag_outputs = || *drag.get_or_insert_with(|| self.drag_outputs());
-        match quantity {
-            Quantity::Position => self.motion.position[c],
-            Quantity::Velocity => self.motion.velocity[c],
-            Quantity::DragForce => drag_outputs().0[c],
-            Quantity::Reynolds => drag_outputs().1,
-            Quantity::SolverSteps => self.steps.min(i32::MAX as u64) as f64,
-            Quantity::FluidVelocity
-            | Quantity::FluidDensity
-            | Quantity::FluidViscosity
-            | Quantity::FluidAcceleration
-            | Quantity::ParticleRadius
-            | Quantity::ParticleDensity
-            | Quantity::InitialPosition
-            | Quantity::InitialVelocity
-            | Quantity::GravityEnabled
-            | Quantity::Gravity
-            | Quantity::BuoyancyEnabled
-            | Quantity::AddedMassCoefficient
-            | Quantity::MeanFreePath
-            | Quantity::SolverMethod
-            | Quantity::SolverTolerance
-            | Quantity::SolverStep => self.quantity(quantity, c).expect("the layout holds the quantity it names"),
+        match quantity.computed() {
+            Some(Computed::Position) => self.motion.position[c],
+            Some(Computed::Velocity) => self.motion.velocity[c],
+            Some(Computed::DragForce) => drag_outputs().0[c],
+            Some(Computed::Reynolds) => drag_outputs().1,
+            Some(Computed::SolverSteps) => self.steps.min(i32::MAX as u64) as f64,
+            None => self.quantity(quantity, c).expect("the layout holds the quantity it names"),
         }
     }
 
@@ -663,28 +648,12 @@ impl Instance {
         for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
             let var = self.first_derivative_of(vr, order, Causality::Output)?;
             let c = var.component;
-            *slot = match var.quantity {
-                Quantity::Position => v[c],
-                Quantity::Velocity => acceleration[c],
-                Quantity::DragForce => force_rate[c],
-                Quantity::Reynolds => problem.drag.reynolds_per_speed * speed_rate,
-                Quantity::SolverSteps
-                | Quantity::FluidVelocity
-                | Quantity::FluidDensity
-                | Quantity::FluidViscosity
-                | Quantity::FluidAcceleration
-                | Quantity::ParticleRadius
-                | Quantity::ParticleDensity
-                | Quantity::InitialPosition
-                | Quantity::InitialVelocity
-                | Quantity::GravityEnabled
-                | Quantity::Gravity
-                | Quantity::BuoyancyEnabled
-                | Quantity::AddedMassCoefficient
-                | Quantity::MeanFreePath
-                | Quantity::SolverMethod
-                | Quantity::SolverTolerance
-                | Quantity::SolverStep => {
+            *slot = match var.quantity.computed() {
+                Some(Computed::Position) => v[c],
+                Some(Computed::Velocity) => acceleration[c],
+                Some(Computed::DragForce) => force_rate[c],
+                Some(Computed::Reynolds) => problem.drag.reynolds_per_speed * speed_rate,
+                Some(Computed::SolverSteps) | None => {
                     return Err(Failure::error(format!("{} is not a continuous Real output", var.name)));
                 }
             };

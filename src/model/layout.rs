@@ -67,7 +67,52 @@ pub enum Quantity {
     SolverSteps,
 }
 
+/// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
+/// quantity is an input or a parameter and holds the value last set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Computed {
+    /// [`Quantity::Position`].
+    Position,
+    /// [`Quantity::Velocity`].
+    Velocity,
+    /// [`Quantity::DragForce`].
+    DragForce,
+    /// [`Quantity::Reynolds`].
+    Reynolds,
+    /// [`Quantity::SolverSteps`].
+    SolverSteps,
+}
+
 impl Quantity {
+    /// How the quantity is computed, for an output; `None` for an input or a parameter. Every
+    /// dispatch on outputs goes through this one exhaustive match, so a new quantity must say
+    /// here what it is.
+    pub const fn computed(self) -> Option<Computed> {
+        match self {
+            Quantity::Position => Some(Computed::Position),
+            Quantity::Velocity => Some(Computed::Velocity),
+            Quantity::DragForce => Some(Computed::DragForce),
+            Quantity::Reynolds => Some(Computed::Reynolds),
+            Quantity::SolverSteps => Some(Computed::SolverSteps),
+            Quantity::FluidVelocity
+            | Quantity::FluidDensity
+            | Quantity::FluidViscosity
+            | Quantity::FluidAcceleration
+            | Quantity::ParticleRadius
+            | Quantity::ParticleDensity
+            | Quantity::InitialPosition
+            | Quantity::InitialVelocity
+            | Quantity::GravityEnabled
+            | Quantity::Gravity
+            | Quantity::BuoyancyEnabled
+            | Quantity::AddedMassCoefficient
+            | Quantity::MeanFreePath
+            | Quantity::SolverMethod
+            | Quantity::SolverTolerance
+            | Quantity::SolverStep => None,
+        }
+    }
+
     /// Every quantity, in layout order.
     pub const ALL: [Quantity; 21] = [
         Quantity::FluidVelocity,
