@@ -1,19 +1,23 @@
 //! # particle-drag-fmu
 //!
-//! A solid sphere moving through a fluid under Schiller–Naumann drag, packaged as an
-//! FMI 2.0 Co-Simulation FMU (model identifier `ParticleDrag`).
+//! A solid sphere moving through a fluid under Schiller–Naumann drag (and whatever other effects
+//! a scene calls for), packaged as an FMI 2.0 Co-Simulation FMU. The default FMU has model
+//! identifier `ParticleDrag`; every scene FMU holds the same library under its own name.
 //!
 //! The crate is layered so that each layer can be tested on its own:
 //!
-//! * [`physics`]: the drag law, particle and fluid properties and body forces. Pure functions,
-//!   no FMI types.
+//! * [`physics`]: the drag laws, particle and fluid properties, and every effect linearised into
+//!   one force contract ([`physics::Forces`]). Pure functions, no FMI types.
 //! * [`solver`]: integration methods that advance a particle state over one interval, the
 //!   step-size controller and the statistics they report.
-//! * [`model`]: the one table that declares every model variable, the FMI 2.0 life-cycle state
-//!   machine and the safe [`model::Instance`] API, which returns `Result`s.
-//! * [`description`]: `modelDescription.xml`, generated from the variable table.
-//! * [`fmi2`]: the 34 exported `extern "C"` functions, each a thin shim that catches
-//!   panics, checks the call against the state machine and delegates to [`model::Instance`].
+//! * [`scene`]: the scene file (TOML) and its checks, with errors that name the file, the line
+//!   and the key.
+//! * [`model`]: the variable layout built from a scene, the FMI 2.0 life-cycle state machine and
+//!   the safe [`model::Instance`] API, which returns `Result`s.
+//! * [`description`] and [`docs`]: `modelDescription.xml` and the documentation, generated from
+//!   a layout.
+//! * [`fmi2`]: the 34 exported `extern "C"` functions, each a thin shim that catches panics,
+//!   checks the call against the state machine and delegates to [`model::Instance`].
 
 // Every public item says what it is: the docs are part of the product (docs.rs, the FMU's
 // documentation), and a gate keeps them from going missing.

@@ -157,7 +157,9 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// fmi2Instantiate: a Co-Simulation instance, or NULL (after logging why).
+/// fmi2Instantiate: a Co-Simulation instance of the scene in `resources/scene.toml` (the default
+/// scene when `fmuResourceLocation` is NULL), or NULL after logging why: a wrong type, a GUID that
+/// is not the scene's, a missing or invalid scene.
 ///
 /// # Safety
 /// Pointer arguments must be NULL or valid C strings / a valid callback struct.

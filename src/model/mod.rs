@@ -1,4 +1,5 @@
-//! The model behind the FMU: the variable table, the life cycle and the safe instance API.
+//! The model behind the FMU: the variable layout built from a scene, the life cycle, the safe
+//! instance API and its FMU states.
 
 pub mod fmu_states;
 pub mod instance;
