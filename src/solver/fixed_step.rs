@@ -133,10 +133,15 @@ impl Method for FixedStep {
             }
             _ => Vec3::zeros(),
         };
+        // The length of a sub-step that was just refused at its end (automatic sub-steps only).
+        let mut shortened: Option<f64> = None;
         while s < interval {
             current = problem.without_negligible_slip(&current, s);
             let remaining = interval - s;
             let mut h = self.step.unwrap_or(remaining).min(remaining);
+            if let Some(shorter) = shortened {
+                h = h.min(shorter);
+            }
             if let Some(c) = self.scheme.stability_constant() {
                 let rate = problem.stiffest_rate(&(current.velocity - problem.fluid_velocity_at(s)));
                 let limit = c / rate;
@@ -150,12 +155,32 @@ impl Method for FixedStep {
             // Land exactly on the point rather than leave a sliver.
             let last = h >= remaining * (1.0 - 1e-9);
             let h = if last { remaining } else { h };
+            let carried = acc;
             let (next, evaluations) = self.step(problem, &current, s, h, &mut acc);
             stats.drag_evaluations += evaluations;
-            stats.accepted += 1;
             if !next.position.iter().chain(next.velocity.iter()).all(|c| c.is_finite()) {
                 return Err(SolveError::NonFinite { time: s, state: current });
             }
+            // When the method chooses its own sub-steps, a step must also be stable at the slip it
+            // ends at: from rest the drag stiffens as the particle speeds up (a 1 mm bubble's by
+            // 17×), and an RK4 step sized at the start overshoots into a finite but meaningless
+            // state. Such a step is taken again, shorter, from the same start.
+            if self.step.is_none()
+                && let Some(c) = self.scheme.stability_constant()
+            {
+                let rate = problem.stiffest_rate(&(next.velocity - problem.fluid_velocity_at(s + h)));
+                if h * rate > c {
+                    acc = carried;
+                    stats.rejected += 1;
+                    shortened = Some(STABILITY_SAFETY * c / rate);
+                    if stats.rejected >= super::adaptive::MAX_STEPS {
+                        return Err(SolveError::TooManySteps { time: s, limit: super::adaptive::MAX_STEPS });
+                    }
+                    continue;
+                }
+            }
+            shortened = None;
+            stats.accepted += 1;
             current = next;
             s = if last { interval } else { s + h };
             if stats.accepted >= super::adaptive::MAX_STEPS {
