@@ -10,11 +10,15 @@ from numbers the FMU produced.
   velocity).
 * ``cosim``: the co-simulation of a scene with ``solve_ivp`` restarted at every communication
   point with the inputs held, as a fixed-step FMI master does.
+* ``effects``: the effects a scene file can declare beyond drag (drag laws, slip correction,
+  gravity, buoyancy, pressure gradient, added mass) as SI force balances, their terminal
+  velocities (brentq) and trajectories (solve_ivp); used as ``ref.effects.EffectScene`` etc.
 
 Everything is re-exported here: ``import particle_drag_reference as ref``.
 """
 
-from .cosim import communication_grid, cosimulate, trajectory
+from . import effects
+from .cosim import communication_grid, cosimulate, cosimulate_rhs, trajectory
 from .model import (
     SN_COEFFICIENT,
     SN_EXPONENT,
@@ -46,8 +50,10 @@ __all__ = [
     "body_acceleration",
     "communication_grid",
     "cosimulate",
+    "cosimulate_rhs",
     "drag_coefficient",
     "drag_force",
+    "effects",
     "norm3",
     "particle_mass",
     "reynolds",

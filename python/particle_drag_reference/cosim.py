@@ -62,6 +62,38 @@ def cosimulate(
     return states, accepted
 
 
+def cosimulate_rhs(
+    rhss: Sequence[Callable],
+    steps: Sequence[float],
+    y0: np.ndarray,
+    *,
+    method: str,
+    rtol: float,
+    atol,
+    wrap_rhs: Callable[[Callable], Callable] | None = None,
+) -> tuple[np.ndarray, int]:
+    """As `cosimulate`, with the right-hand side of every communication step given.
+
+    Communication step k lasts ``steps[k]`` and integrates ``rhss[k]``, a function f(t, y) of
+    the local time t in [0, steps[k]] (so a fluid that varies over the step, as with input
+    derivatives, is the right-hand side's business, e.g. ``effects.EffectScene.rhs(u0, a_f)``).
+    Returns the states at the communication points (shape (N+1, 6)) and the accepted steps.
+    """
+    states = np.empty((len(steps) + 1, 6))
+    states[0] = y = y0
+    accepted = 0
+    for k, (h, rhs) in enumerate(zip(steps, rhss, strict=True)):
+        if wrap_rhs is not None:
+            rhs = wrap_rhs(rhs)
+        sol = solve_ivp(rhs, (0.0, h), y, method=method, rtol=rtol, atol=atol)
+        if not sol.success:
+            raise RuntimeError(f"{method} failed in communication step {k} (h = {h}): {sol.message}")
+        y = sol.y[:, -1]
+        states[k + 1] = y
+        accepted += len(sol.t) - 1
+    return states, accepted
+
+
 def trajectory(
     scene: Scene,
     times: Sequence[float],
