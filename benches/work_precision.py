@@ -4,7 +4,7 @@
 A benchmark, not a test: it prints and writes numbers; nothing passes or fails.
 
     scripts/bench               # full run (all scenes, rtol 1e-3 .. 1e-12)
-    scripts/bench --quick       # smoke run (two scenes, four tolerances)
+    scripts/bench --quick       # smoke run (three scenes, four tolerances)
     scripts/bench --skip-cargo  # reuse target/bench/rust_runs.csv
 
 The study itself is the package python/particle_drag_bench (scenes and references, runs, peers,

@@ -11,6 +11,13 @@
 //! step, and the error against the reference trajectory that `benches/work_precision.py`
 //! computed with scipy. Error = max over communication points of
 //! max(|x − x_ref|∞ / P, |v − v_ref|∞ / V), P and V the largest |x_ref|∞ and |v_ref|∞.
+//!
+//! A scene declares its effects as the FMU's `Forces` has them: gravity and buoyancy, and, if
+//! it says so, `added_mass` (the coefficient C_vm) and `pressure_gradient`. With
+//! `input_derivatives` the master also gives the fluid velocity's time derivative at every
+//! communication point (as fmi2SetRealInputDerivatives does): the fluid velocity then varies
+//! linearly over the step, and that fluid acceleration is what the pressure gradient and the
+//! added mass act with. Without these keys a scene is what it always was.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -48,6 +55,14 @@ impl FluidVelocity {
             }
         }
     }
+
+    /// du_f/dt at `t`.
+    fn derivative_at(&self, t: f64) -> Vec3 {
+        match self {
+            FluidVelocity::Constant { .. } => Vec3::zeros(),
+            FluidVelocity::Sine { amplitude, omega, .. } => Vec3::from(*amplitude) * (omega * (omega * t).cos()),
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -62,6 +77,16 @@ struct Scene {
     comm_step: f64,
     duration: f64,
     fluid_velocity: FluidVelocity,
+    /// Added mass with this coefficient C_vm (absent: none).
+    #[serde(default)]
+    added_mass: Option<f64>,
+    /// The pressure-gradient force ρf·V·a_f (absent: off).
+    #[serde(default)]
+    pressure_gradient: bool,
+    /// Whether the master gives du_f/dt at every communication point (absent: no, the fluid
+    /// velocity is held over each step).
+    #[serde(default)]
+    input_derivatives: bool,
 }
 
 /// Reference states at every communication point: (position, velocity).
@@ -87,7 +112,13 @@ struct Outcome {
 /// Runs the scene once with `integrator`.
 fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)]) -> Outcome {
     let particle = Particle { radius: scene.particle.radius, density: scene.particle.density };
-    let body = Forces { gravity: scene.gravity.map(Vec3::from), buoyancy: scene.buoyancy, ..Forces::DRAG_ONLY };
+    let forces = Forces {
+        gravity: scene.gravity.map(Vec3::from),
+        buoyancy: scene.buoyancy,
+        added_mass: scene.added_mass,
+        pressure_gradient: scene.pressure_gradient,
+        ..Forces::DRAG_ONLY
+    };
     let scale_x = reference.iter().map(|r| r.0.amax()).fold(f64::MIN_POSITIVE, f64::max);
     let scale_v = reference.iter().map(|r| r.1.amax()).fold(f64::MIN_POSITIVE, f64::max);
     let mut state =
@@ -100,7 +131,9 @@ fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)
             density: scene.fluid.density,
             viscosity: scene.fluid.viscosity,
         };
-        let problem = Problem::new(&particle, &fluid, &body, Vec3::zeros());
+        let fluid_acceleration =
+            if scene.input_derivatives { scene.fluid_velocity.derivative_at(t) } else { Vec3::zeros() };
+        let problem = Problem::new(&particle, &fluid, &forces, fluid_acceleration);
         match integrator.advance(&problem, &state, scene.comm_step) {
             Ok((next, stats)) => {
                 state = next;

@@ -9,8 +9,10 @@ Steps (all outputs under ``target/bench/``), one module each:
    the error measure and the references. For every scene the trajectory at the communication
    points t_k = k*comm_step, k = 0..N, restarting the integration at every t_k with the fluid
    velocity u_f(t_k) held over [t_k, t_{k+1}] (what an FMI co-simulation master such as fmpy
-   does). Written to ``reference/<scene>.csv`` (``t,x,y,z,vx,vy,vz``, repr floats) and checked
-   against a second scipy method (and, on stiff scenes, a closed form).
+   does; a scene with ``input_derivatives`` also gets du_f/dt(t_k), and the fluid velocity then
+   varies linearly over the step, as with fmi2SetRealInputDerivatives). Written to
+   ``reference/<scene>.csv`` (``t,x,y,z,vx,vy,vz``, repr floats) and checked against a second
+   scipy method (and, on stiff scenes, a closed form).
 2. ``runs``: the rows of the study (one per run) and their CSV format, and the Rust runs:
    ``cargo bench --bench work_precision -- target/bench/reference target/bench/rust_runs.csv``
    (plus ``--quick`` in quick mode). If it fails or writes no CSV, that is reported and the run

@@ -14,14 +14,14 @@ from .paths import COMBINED_CSV, DOCS_PLOT_PATH, PLOT_PATH, REPO, RUST_CSV, SCEN
 
 FULL_RTOLS = [10.0**-e for e in range(3, 13)]
 QUICK_RTOLS = [1e-3, 1e-6, 1e-9, 1e-12]
-QUICK_SCENES = ["intermediate", "stiff"]
+QUICK_SCENES = ["intermediate", "stiff", "bubble"]
 
 DESCRIPTION = "Work-precision benchmark of the ParticleDrag integrators against scipy's solve_ivp."
 USAGE_NOTES = """\
 A benchmark, not a test: it prints and writes numbers; nothing passes or fails.
 
     scripts/bench               # full run (all scenes, rtol 1e-3 .. 1e-12)
-    scripts/bench --quick       # smoke run (two scenes, four tolerances)
+    scripts/bench --quick       # smoke run (three scenes, four tolerances)
     scripts/bench --skip-cargo  # reuse target/bench/rust_runs.csv
 """
 

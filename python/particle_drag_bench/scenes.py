@@ -6,6 +6,13 @@ the co-simulation set-up (communication step, duration, fluid velocity over time
 is the trajectory at the communication points at REFERENCE_RTOL, cross-checked by a second
 method (see compute_reference); ``target/bench/reference/<scene>.csv`` is what the Rust bench
 measures its runs against.
+
+A scene may also declare ``added_mass`` (the coefficient C_vm), ``pressure_gradient`` and
+``input_derivatives`` (the master gives du_f/dt at every communication point, so the fluid
+velocity varies linearly over the step and its acceleration acts). Such a scene is integrated
+with the force balance of ``particle_drag_reference.effects`` (m_e dv/dt = F_drag + (m - rho_f V) g
++ (1 + C) rho_f V a_f with the effective mass m_e = m + C rho_f V, i.e. m_e dw/dt = F_drag +
+(m - rho_f V)(g - a_f) for the slip w = v - u_f); a scene without these keys is what it was.
 """
 
 from __future__ import annotations
@@ -53,6 +60,11 @@ class BenchScene:
     comm_step: float
     n_steps: int
     fluid_velocity: dict
+    #: The force balance with the effects beyond gravity and buoyancy, for a scene that declares
+    #: added mass, the pressure gradient or input derivatives (None: ``model`` says it all).
+    effects: ref.effects.EffectScene | None = None
+    #: Whether the master gives du_f/dt at every communication point (fmi2SetRealInputDerivatives).
+    input_derivatives: bool = False
 
     def times(self) -> np.ndarray:
         """Communication points t_k = k * comm_step, k = 0..N."""
@@ -67,6 +79,15 @@ class BenchScene:
             return ref.vec3(spec["offset"]) + ref.vec3(spec["amplitude"]) * math.sin(spec["omega"] * t)
         raise ValueError(f"scene {self.name}: unknown fluid_velocity kind {spec['kind']!r}")
 
+    def fluid_acceleration_at(self, t: float) -> np.ndarray:
+        """du_f/dt at t as the master gives it: the derivative of u_f with input derivatives, else 0."""
+        spec = self.fluid_velocity
+        if not self.input_derivatives or spec["kind"] == "constant":
+            return np.zeros(3)
+        if spec["kind"] == "sine":
+            return ref.vec3(spec["amplitude"]) * (spec["omega"] * math.cos(spec["omega"] * t))
+        raise ValueError(f"scene {self.name}: unknown fluid_velocity kind {spec['kind']!r}")
+
     def fluid_at(self, t: float) -> ref.Fluid:
         """The fluid inputs held over the communication step that starts at t."""
         return ref.Fluid(
@@ -79,7 +100,10 @@ class BenchScene:
 
     @property
     def tau(self) -> float:
-        """Stokes relaxation time, the longest relaxation time of the particle."""
+        """Stokes relaxation time, the longest relaxation time of the particle (of its effective
+        mass m_e = m + C rho_f V with added mass)."""
+        if self.effects is not None:
+            return self.effects.effective_mass / (6.0 * math.pi * self.model.fluid_viscosity * self.model.radius)
         return self.model.tau()
 
     @property
@@ -108,6 +132,21 @@ def load_scenes(path: pathlib.Path = SCENES_PATH) -> list[BenchScene]:
             fluid_density=s["fluid"]["density"],
             fluid_viscosity=s["fluid"]["viscosity"],
         )
+        added_mass = s.get("added_mass")
+        pressure_gradient = bool(s.get("pressure_gradient", False))
+        input_derivatives = bool(s.get("input_derivatives", False))
+        effects = None
+        if added_mass is not None or pressure_gradient or input_derivatives:
+            effects = ref.effects.EffectScene(
+                radius=model.radius,
+                particle_density=model.particle_density,
+                fluid_density=model.fluid_density,
+                fluid_viscosity=model.fluid_viscosity,
+                gravity=tuple(gravity) if gravity is not None else None,
+                buoyancy=model.buoyancy_enabled,
+                pressure_gradient=pressure_gradient,
+                added_mass=None if added_mass is None else float(added_mass),
+            )
         scenes.append(
             BenchScene(
                 name=s["name"],
@@ -116,6 +155,8 @@ def load_scenes(path: pathlib.Path = SCENES_PATH) -> list[BenchScene]:
                 comm_step=float(s["comm_step"]),
                 n_steps=int(round(s["duration"] / s["comm_step"])),
                 fluid_velocity=s["fluid_velocity"],
+                effects=effects,
+                input_derivatives=input_derivatives,
             )
         )
     return scenes
@@ -152,11 +193,21 @@ def cosimulate(
     Each communication step [t_k, t_k + comm_step] is a fresh solve_ivp call in local time
     [0, comm_step] from the previous end state, with the fluid frozen at u_f(t_k): the
     semantics of fmi2DoStep under a fixed-step master (particle_drag_reference.cosimulate).
+    A scene with effects integrates their force balance instead, in the fluid u_f(t_k) + a_k s
+    over the local time s of the step (a_k = du_f/dt at t_k with input derivatives, else 0).
     With a `deadline`, the run raises BudgetExceeded once time.perf_counter() passes it.
     """
-    fluids = [scene.fluid_at(t_k) for t_k in scene.times()[:-1]]
     steps = [scene.comm_step] * scene.n_steps
     wrap = None if deadline is None else (lambda rhs: with_deadline(rhs, deadline))
+    if scene.effects is not None:
+        rhss = [
+            scene.effects.rhs(scene.fluid_velocity_at(t_k), scene.fluid_acceleration_at(t_k))
+            for t_k in scene.times()[:-1]
+        ]
+        return ref.cosimulate_rhs(
+            rhss, steps, scene.initial_state(), method=method, rtol=rtol, atol=atol, wrap_rhs=wrap
+        )
+    fluids = [scene.fluid_at(t_k) for t_k in scene.times()[:-1]]
     return ref.cosimulate(
         scene.model, fluids, steps, scene.initial_state(), method=method, rtol=rtol, atol=atol, wrap_rhs=wrap
     )
@@ -261,7 +312,8 @@ def compute_reference(scene: BenchScene) -> Reference:
     states, _ = cosimulate(scene, primary, REFERENCE_RTOL, atol)
     seconds = time.perf_counter() - start
     checks = {check: trajectory_error(cosimulate(scene, check, REFERENCE_RTOL, atol)[0], states)}
-    if scene.comm_step > SETTLING_TIMES * scene.tau:
+    # The settled closed form knows drag, gravity and buoyancy in a held fluid only.
+    if scene.comm_step > SETTLING_TIMES * scene.tau and scene.effects is None:
         checks["settled closed form"] = trajectory_error(settled_trajectory(scene, atol), states)
     return Reference(states, f"{primary} rtol={REFERENCE_RTOL:g}", seconds, checks)
 
