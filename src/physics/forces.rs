@@ -71,6 +71,7 @@ impl Forces {
 
     /// The forces on `particle` in `fluid`, whose velocity changes at `fluid_acceleration`
     /// (a_f \[m/s²\]) over the step, linearised as the module documentation says.
+    #[inline]
     pub fn linearise(&self, particle: &Particle, fluid: &Fluid, fluid_acceleration: Vec3) -> Linearised {
         let mut drag = DragModel::new(particle, fluid);
         drag.law = self.drag;

@@ -171,7 +171,7 @@ struct Linearised {
 }
 
 impl Linearised {
-    #[inline]
+    #[inline(always)]
     fn new(problem: &Problem, w0: &Vec3) -> Self {
         let drag = &problem.drag;
         let e0 = drag.evaluate(w0);

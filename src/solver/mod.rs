@@ -91,6 +91,7 @@ pub struct Problem {
 impl Problem {
     /// The problem of `particle` in `fluid` under `forces`, with the fluid velocity changing at
     /// `fluid_acceleration` (a_f) over the step.
+    #[inline]
     pub fn new(particle: &Particle, fluid: &Fluid, forces: &Forces, fluid_acceleration: Vec3) -> Self {
         let Linearised { drag, forcing } = forces.linearise(particle, fluid, fluid_acceleration);
         Self { drag, forcing, fluid_velocity: fluid.velocity, fluid_acceleration }
