@@ -46,20 +46,10 @@ def cosimulate(
     right-hand side (e.g. to enforce a wall-clock budget). Raises RuntimeError when a call fails.
     The second value is the total number of accepted solver steps.
     """
-    states = np.empty((len(steps) + 1, 6))
-    states[0] = y = y0
-    accepted = 0
-    for k, (h, fluid) in enumerate(zip(steps, fluids, strict=True)):
-        rhs = rhs_factory(scene, fluid)
-        if wrap_rhs is not None:
-            rhs = wrap_rhs(rhs)
-        sol = solve_ivp(rhs, (0.0, h), y, method=method, rtol=rtol, atol=atol)
-        if not sol.success:
-            raise RuntimeError(f"{method} failed in communication step {k} (h = {h}): {sol.message}")
-        y = sol.y[:, -1]
-        states[k + 1] = y
-        accepted += len(sol.t) - 1
-    return states, accepted
+    if len(fluids) != len(steps):
+        raise ValueError(f"{len(steps)} steps but {len(fluids)} fluids")
+    rhss = [rhs_factory(scene, fluid) for fluid in fluids]
+    return cosimulate_rhs(rhss, steps, y0, method=method, rtol=rtol, atol=atol, wrap_rhs=wrap_rhs)
 
 
 def cosimulate_rhs(

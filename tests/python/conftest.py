@@ -19,11 +19,13 @@ each instance's list by ``componentEnvironment``, which the FMU passes back unch
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import itertools
 import os
 import pathlib
 import re
 import shutil
+import sys
 from ctypes import byref
 
 import fmpy
@@ -41,6 +43,17 @@ from fmpy.fmi2 import (
 from fmpy.logging import addLoggerProxy
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def load_example(name: str, module_name: str | None = None):
+    """``examples/<name>.py`` as a module, registered in ``sys.modules`` under ``module_name``
+    (default ``example_<name>``), where dataclasses and pickling look their module up."""
+    module_name = module_name or f"example_{name}"
+    spec = importlib.util.spec_from_file_location(module_name, REPO / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[module_name] = module
+    spec.loader.exec_module(module)
+    return module
 DEFAULT_FMU = REPO / "target" / "fmu" / "ParticleDrag.fmu"
 
 STATUS_LABELS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]

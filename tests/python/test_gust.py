@@ -25,30 +25,21 @@ communication step (10 ms) late would be off by ~1e-2 in position and ~0.1 in ve
 from __future__ import annotations
 
 import csv
-import importlib.util
 import math
 import pathlib
-import sys
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
 import particle_drag_reference as ref
+from conftest import load_example
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SPEED, T_GUST, STOP, STEP = 5.0, 0.2, 1.0, 0.01
 # The default FMU's grain with gravity and buoyancy, as the example switches them on; at rest.
 SCENE = ref.Scene(gravity_enabled=True, buoyancy_enabled=True)
 TOLERANCE = 1e-8
-
-
-def load_example(name: str):
-    spec = importlib.util.spec_from_file_location(f"example_{name}", REPO / "examples" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # (dataclasses look their module up there)
-    spec.loader.exec_module(module)
-    return module
 
 
 gust = load_example("gust")

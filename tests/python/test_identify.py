@@ -17,9 +17,7 @@ Expectations independent of the FMU and of the fit:
 from __future__ import annotations
 
 import csv
-import importlib.util
 import pathlib
-import sys
 import zipfile
 
 import numpy as np
@@ -28,16 +26,9 @@ from fmpy.fmi2 import FMU2Slave
 from scipy.stats import chi2
 
 import particle_drag_reference as ref
+from conftest import load_example
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-
-
-def load_example(name: str):
-    spec = importlib.util.spec_from_file_location(f"example_{name}", REPO / "examples" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # (dataclasses look their module up there)
-    spec.loader.exec_module(module)
-    return module
 
 
 identify = load_example("identify")

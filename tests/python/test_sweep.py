@@ -8,7 +8,6 @@ started and closed here; the sweep runs on it from this process (a Client) and f
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import pathlib
 import subprocess
@@ -20,6 +19,7 @@ import pytest
 from distributed import Client, LocalCluster
 
 import particle_drag_reference as ref
+from conftest import load_example
 
 SCRIPT = pathlib.Path(__file__).resolve().parents[2] / "examples" / "sweep.py"
 
@@ -27,10 +27,7 @@ SCRIPT = pathlib.Path(__file__).resolve().parents[2] / "examples" / "sweep.py"
 @pytest.fixture(scope="module")
 def sweep():
     """examples/sweep.py as the module `sweep`."""
-    spec = importlib.util.spec_from_file_location("sweep", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["sweep"] = module
-    spec.loader.exec_module(module)
+    module = load_example("sweep", module_name="sweep")
     yield module
     sys.modules.pop("sweep", None)
 
