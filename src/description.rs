@@ -6,9 +6,10 @@
 //! ModelVariables, ModelStructure. A test parses it back with fmi-schema (the typed round trip)
 //! and `fmpy validate` checks it against the standard.
 //!
-//! The GUID is a hash of the description itself (rendered with an empty GUID), so it is the
-//! same for every build of the same scene and changes whenever a variable does; fmi2Instantiate
-//! rebuilds the description from the FMU's `resources/scene.toml` and refuses a GUID that differs.
+//! The GUID is a hash of the description itself (rendered with an empty GUID) and of the scene's
+//! fixed physics ([`Layout::physics`]), so it is the same for every build of the same scene and
+//! changes whenever a variable or an effect does; fmi2Instantiate rebuilds the description from
+//! the FMU's `resources/scene.toml` and refuses a GUID that differs.
 
 use std::io;
 use std::sync::{Arc, OnceLock};
@@ -230,7 +231,15 @@ impl Description {
     /// The description of `layout`.
     pub fn of(layout: &Layout) -> Description {
         let unsigned = render(layout, "").expect("writing to memory cannot fail");
-        let digest = Sha256::digest(unsigned.as_bytes());
+        // The description holds every variable and start value, but not the scene's fixed
+        // choices that declare no variable (the drag law, a buoyancy without a switch, the
+        // pressure gradient beside added mass): they are hashed too, so that a scene.toml
+        // edited after packaging gets another GUID and is refused at fmi2Instantiate.
+        let mut hasher = Sha256::new();
+        hasher.update(unsigned.as_bytes());
+        hasher.update(b"\0");
+        hasher.update(layout.physics().as_bytes());
+        let digest = hasher.finalize();
         let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
         let guid = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
         let xml = render(layout, &guid).expect("writing to memory cannot fail");

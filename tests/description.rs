@@ -239,16 +239,48 @@ fn readme_variable_table_equals_the_generated_one() {
 fn guid_is_a_content_hash() {
     assert_eq!(guid(), Description::of(default_layout()).guid);
     let mut seen = std::collections::BTreeSet::new();
-    for (path, _, description) in scenes() {
+    for (path, layout, description) in scenes() {
         let g = &description.guid;
         assert_eq!(g.len(), 38);
         assert!(g.starts_with('{') && g.ends_with('}'));
-        // The GUID is the hash of the description rendered without it: recompute it here.
+        // The GUID is the hash of the description rendered without it and of the scene's fixed
+        // physics: recompute it here.
         let unsigned = description.xml.replacen(g.as_str(), "", 1);
         use sha2::Digest;
-        let digest = sha2::Sha256::digest(unsigned.as_bytes());
+        let physics = format!(
+            "drag={} gravity={} buoyancy={} pressure_gradient={}",
+            layout.drag.name(),
+            layout.gravity,
+            layout.buoyancy,
+            layout.pressure_gradient
+        );
+        let digest = sha2::Sha256::digest([unsigned.as_bytes(), b"\0", physics.as_bytes()].concat());
         let hex: String = digest[..4].iter().map(|b| format!("{b:02x}")).collect();
         assert_eq!(&g[1..9], hex, "{}", path.display());
         assert!(seen.insert(g.clone()), "{} shares its GUID with another scene", path.display());
     }
+}
+
+#[test]
+fn scenes_that_differ_only_in_physics_no_variable_shows_get_different_guids() {
+    // With a description of its own, a scene's XML does not show its drag law, a buoyancy
+    // without a switch, or a pressure gradient beside added mass (both declare the same
+    // fluid.acceleration inputs); an edited resources/scene.toml must still be refused.
+    let base = "[model]\nname = \"Edited\"\ndescription = \"fixed text\"\n[effects.gravity]\n[effects.added_mass]\n";
+    let variants = [
+        base.to_string(),
+        format!("{base}[effects.drag]\nlaw = \"stokes\"\n"),
+        format!("{base}[effects.buoyancy]\n"),
+        format!("{base}[effects.pressure_gradient]\n"),
+    ];
+    let described: Vec<Description> = variants
+        .iter()
+        .map(|text| Description::of(&Layout::build(&Scene::parse("edited.toml", text).unwrap()).unwrap()))
+        .collect();
+    // The XML is the same but for the GUID...
+    let strip = |d: &Description| d.xml.replacen(d.guid.as_str(), "", 1);
+    assert!(described.iter().all(|d| strip(d) == strip(&described[0])), "the variants differ in their XML");
+    // ...and the GUIDs all differ.
+    let guids: std::collections::BTreeSet<&str> = described.iter().map(|d| d.guid.as_str()).collect();
+    assert_eq!(guids.len(), variants.len(), "{guids:?}");
 }

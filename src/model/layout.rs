@@ -138,6 +138,11 @@ impl Quantity {
         Quantity::SolverSteps,
     ];
 
+    /// The quantity's position in [`Quantity::ALL`] (declaration order, which a test holds).
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
     /// Number of components: 3 for vectors, 1 for scalars.
     pub const fn components(self) -> usize {
         match self {
@@ -299,8 +304,7 @@ impl Declaration {
 impl Builder<'_> {
     fn declare(&mut self, d: Declaration) -> Result<(), SceneError> {
         let components = d.quantity.components();
-        self.offsets[Quantity::ALL.iter().position(|q| *q == d.quantity).expect("listed")] =
-            Some(self.variables.len() as u32);
+        self.offsets[d.quantity.index()] = Some(self.variables.len() as u32);
         for c in 0..components {
             let (name, description) = if components == 1 {
                 (d.name.to_string(), d.description.clone())
@@ -350,7 +354,7 @@ impl Builder<'_> {
     }
 
     fn vr(&self, quantity: Quantity) -> Option<u32> {
-        self.offsets[Quantity::ALL.iter().position(|q| *q == quantity).expect("listed")]
+        self.offsets[quantity.index()]
     }
 
     /// The value references of every component of `quantity` (empty when absent).
@@ -612,7 +616,7 @@ impl Layout {
 
     /// The value reference of `quantity`'s first component, if the scene has it.
     pub fn vr(&self, quantity: Quantity) -> Option<u32> {
-        self.offsets[Quantity::ALL.iter().position(|q| *q == quantity).expect("listed")]
+        self.offsets[quantity.index()]
     }
 
     /// The variable with value reference `vr`.
@@ -623,6 +627,18 @@ impl Layout {
     /// The value reference of the variable named `name`.
     pub fn find(&self, name: &str) -> Option<u32> {
         self.variables.iter().position(|v| v.name == name).map(|i| i as u32)
+    }
+
+    /// The scene's fixed physics, as text: what the variables do not show (the drag law, and
+    /// which effects act). Hashed into the GUID with the description.
+    pub fn physics(&self) -> String {
+        format!(
+            "drag={} gravity={} buoyancy={} pressure_gradient={}",
+            self.drag.name(),
+            self.gravity,
+            self.buoyancy,
+            self.pressure_gradient
+        )
     }
 
     /// Every unit the variables use, in the order of `<UnitDefinitions>`.
@@ -649,6 +665,13 @@ fn describe(scene: &Scene) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_quantity_is_at_its_index_in_all() {
+        for (i, q) in Quantity::ALL.iter().enumerate() {
+            assert_eq!(q.index(), i, "{q:?}");
+        }
+    }
 
     #[test]
     fn a_start_value_outside_its_domain_names_the_line_and_the_key() {
