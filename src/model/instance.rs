@@ -44,6 +44,9 @@ pub const INJECTED_FAULT_STEP: f64 = 1.234_567e-300;
 /// Relative tolerance when comparing a master's communication point with the FMU's time.
 const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The tightest tolerance the integrators are given (the lower bound of `solver.tolerance`).
+const MIN_TOLERANCE: f64 = 1e-14;
+
 /// One instance of the model.
 pub struct Instance {
     /// The GUID of the model description this instance was created for; it tags serialized
@@ -502,10 +505,12 @@ impl Instance {
             .unwrap_or(MethodKind::ExponentialRosenbrock)
     }
 
-    /// The tolerance the integrator uses: `solver.tolerance`, or the master's tighter one.
+    /// The tolerance the integrator uses: `solver.tolerance`, or the master's tighter one, but
+    /// never below 1e-14 (the smallest `solver.tolerance` accepts: tighter asks for more than f64
+    /// resolves, and the adaptive methods would shrink their steps to nothing).
     pub fn effective_tolerance(&self) -> f64 {
         let own = self.required(Quantity::SolverTolerance);
-        self.master_tolerance.map_or(own, |m| own.min(m))
+        self.master_tolerance.map_or(own, |m| own.min(m.max(MIN_TOLERANCE)))
     }
 
     /// fmi2DoStep: advances from `t` (which must be the FMU's time) by `h`.
@@ -560,11 +565,20 @@ impl Instance {
             }
             Err(e) => return Err(Failure::error(format!("integration from t = {} s failed: {e}", Decimal(t)))),
         };
+        // The fluid velocity input as the FMU extrapolated it to the end of the step: checked
+        // before anything is kept, so that an overflow is this call's error, not the next one's.
+        let fluid_end = problem.fluid_velocity_at(h);
+        if !fluid_end.iter().all(|c| c.is_finite()) {
+            return Err(Failure::error(format!(
+                "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
+                Decimal(t + h),
+                Decimals(problem.fluid_velocity.as_slice()),
+                Decimals(problem.fluid_acceleration.as_slice())
+            )));
+        }
         self.solver = solver;
         self.motion = next;
         self.steps = stats.accepted;
-        // The fluid velocity input as the FMU extrapolated it to the end of the step.
-        let fluid_end = problem.fluid_velocity_at(h);
         let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
         self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
         self.time = t + h;
@@ -673,5 +687,57 @@ impl Instance {
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the end of the last completed step.
     pub fn last_successful_time(&self) -> f64 {
         self.time
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::description::Description;
+    use crate::scene::Scene;
+
+    struct Quiet;
+    impl LogSink for Quiet {
+        fn log(&self, _: Status, _: LogCategory, _: &str) {}
+    }
+
+    /// An initialized instance of the scene in `text`, and a lookup of its value references.
+    fn initialized(text: &str) -> (Instance, impl Fn(&str) -> u32) {
+        let layout = Arc::new(Layout::build(&Scene::parse("test.toml", text).unwrap()).unwrap());
+        let guid = Description::of(&layout).guid;
+        let find = {
+            let layout = Arc::clone(&layout);
+            move |name: &str| layout.find(name).unwrap()
+        };
+        let mut i = Instance::new(layout, guid, false, Box::new(Quiet));
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        (i, find)
+    }
+
+    #[test]
+    fn a_step_whose_fluid_velocity_would_overflow_is_refused_and_changes_nothing() {
+        // Whichever check trips first (the particle's integration, or the fluid velocity
+        // extrapolated to the end of the step), nothing non-finite is stored.
+        let (mut i, vr) = initialized("[model]\nname = \"A\"\n[effects.pressure_gradient]\n");
+        for (u0, a) in [(0.0, 1e307), (1.7e308, 1e307)] {
+            i.set_real(&[vr("fluid.velocity.x"), vr("fluid.acceleration.x")], &[u0, a]).unwrap();
+            let before = i.snapshot();
+            let err = i.do_step(i.last_successful_time(), 100.0).unwrap_err();
+            assert!(err.message.contains("fail") || err.message.contains("overflows"), "{}", err.message);
+            assert_eq!(i.snapshot(), before, "a refused step changed the instance");
+        }
+    }
+
+    #[test]
+    fn a_master_tolerance_below_1e_14_counts_as_1e_14() {
+        let (mut i, _) = initialized("[model]\nname = \"A\"\n");
+        i.master_tolerance = Some(1e-300);
+        assert_eq!(i.effective_tolerance(), MIN_TOLERANCE);
+        i.master_tolerance = Some(1e-12);
+        assert_eq!(i.effective_tolerance(), 1e-12);
+        i.master_tolerance = Some(1e-3);
+        assert_eq!(i.effective_tolerance(), 1e-9, "a master may tighten the tolerance, never loosen it");
     }
 }

@@ -121,7 +121,12 @@ pub fn decode(bytes: &[u8], guid: &str) -> Result<Snapshot, String> {
     if theirs != guid.as_bytes() {
         return Err(format!("the state belongs to model {} but this FMU is {guid}", String::from_utf8_lossy(theirs)));
     }
-    postcard::from_bytes(payload).map_err(|e| format!("undecodable payload: {e}"))
+    let (snapshot, rest) =
+        postcard::take_from_bytes::<Snapshot>(payload).map_err(|e| format!("undecodable payload: {e}"))?;
+    if !rest.is_empty() {
+        return Err(format!("{} unexpected bytes after the payload", rest.len()));
+    }
+    Ok(snapshot)
 }
 
 #[cfg(test)]

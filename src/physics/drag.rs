@@ -35,7 +35,9 @@ pub enum DragLaw {
     SchillerNaumann,
     /// q = 0: Stokes drag, k = 6π·μf·r.
     Stokes,
-    /// Schiller–Naumann up to Re = 1000, Cd = 0.424 above (Cd·Re/24 = 1 + q).
+    /// Schiller–Naumann up to Re = 1000, Cd = 0.424 above (Cd·Re/24 = 1 + q). As defined, the
+    /// law jumps at Re = 1000: the drag falls by 3.3 % (1 + q from 18.27 to 17.67) as the slip
+    /// crosses it, and the adaptive methods reject the steps that straddle it.
     SchillerNaumannCapped,
 }
 

@@ -285,6 +285,7 @@ impl Scene {
         let outputs = match raw.outputs {
             None => Outputs::ALL,
             Some(table) => {
+                let table_span = table.span();
                 let table = table.into_inner();
                 let listed = |group: &str, names: &[toml::Spanned<String>], known: &[&str]| {
                     for n in names {
@@ -300,6 +301,13 @@ impl Scene {
                 };
                 let particle_names = listed("particle", &table.particle, &PARTICLE_OUTPUTS)?;
                 let solver_names = listed("solver", &table.solver, &SOLVER_OUTPUTS)?;
+                if particle_names.is_empty() && solver_names.is_empty() {
+                    return Err(source.error(
+                        Some(table_span),
+                        "outputs",
+                        "lists no output: an FMU needs at least one (leave the table out for every output)",
+                    ));
+                }
                 let particle = |name: &str| particle_names.iter().any(|n| n == name);
                 let solver = |name: &str| solver_names.iter().any(|n| n == name);
                 Outputs {

@@ -80,6 +80,7 @@ fn bad_scenes_are_refused_with_the_file_the_line_and_the_key() {
     refused("[model]\nname = \"A\"\n[solver]\nmethod = \"rk45\"\n", 4, "solver.method", "dopri5");
     refused("[model]\nname = \"A\"\n[outputs]\nparticle = [\"spin\"]\n", 4, "outputs.particle", "drag_force");
     refused("[model]\nname = \"9lives\"\n", 2, "model.name", "C identifier");
+    refused("[model]\nname = \"A\"\n[outputs]\nparticle = []\n", 3, "outputs", "no output");
     refused("[model]\nname = \"A\"\n[effects.lift]\n", 3, "effects.lift", "unknown field");
     refused(
         "[model]\nname = \"A\"\n[effects.added_mass]\ncoefficent = 0.5\n",

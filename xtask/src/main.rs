@@ -114,8 +114,26 @@ fn package_scene(path: &Path, library: &[u8]) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
+/// Refuses two scenes with one model name: their FMUs and descriptions would overwrite each other.
+fn unique_names(paths: &[PathBuf]) -> Result<(), String> {
+    let mut seen = std::collections::BTreeMap::new();
+    for path in paths {
+        let (_, layout, _) = load(path)?;
+        if let Some(first) = seen.insert(layout.name.clone(), path.clone()) {
+            return Err(format!(
+                "{} and {} both name the model {}: one would overwrite the other's FMU",
+                first.display(),
+                path.display(),
+                layout.name
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Builds the library once and packages every scene in `paths`.
 fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
+    unique_names(paths)?;
     let so = build_library(plain)?;
     let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     for path in paths {
@@ -145,7 +163,9 @@ fn checked_in_description(layout: &Layout) -> PathBuf {
 }
 
 fn write_descriptions() -> Result<(), String> {
-    for path in example_scenes()? {
+    let scenes = example_scenes()?;
+    unique_names(&scenes)?;
+    for path in scenes {
         let (_, layout, description) = load(&path)?;
         let out = checked_in_description(&layout);
         fs::write(&out, &description.xml).map_err(|e| format!("{}: {e}", out.display()))?;
