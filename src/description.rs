@@ -230,6 +230,14 @@ pub struct Description {
 impl Description {
     /// The description of `layout`.
     pub fn of(layout: &Layout) -> Description {
+        let guid = Self::guid_of(layout);
+        let xml = render(layout, &guid).expect("writing to memory cannot fail");
+        Description { guid, xml }
+    }
+
+    /// The GUID of `layout`'s description, without rendering the XML that carries it (all
+    /// fmi2Instantiate needs to check a scene).
+    pub fn guid_of(layout: &Layout) -> String {
         let unsigned = render(layout, "").expect("writing to memory cannot fail");
         // The description holds every variable and start value, but not the scene's fixed
         // choices that declare no variable (the drag law, a buoyancy without a switch, the
@@ -241,9 +249,7 @@ impl Description {
         hasher.update(layout.physics().as_bytes());
         let digest = hasher.finalize();
         let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
-        let guid = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
-        let xml = render(layout, &guid).expect("writing to memory cannot fail");
-        Description { guid, xml }
+        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
     }
 }
 

@@ -8,6 +8,7 @@
 
 use std::fmt::Display;
 
+use super::elements;
 use crate::decimal::Decimal;
 use crate::model::layout::Layout;
 
@@ -21,21 +22,6 @@ fn derivative(layout: &Layout, order: i32, vr: u32) -> String {
     match order {
         1 => format!("d({})/dt", name(layout, vr)),
         k => format!("d^{k}({})/dt^{k}", name(layout, vr)),
-    }
-}
-
-/// The `n` elements at `ptr`, or `None` for a NULL array.
-///
-/// # Safety
-/// When not NULL, `ptr` must point to `n` valid elements.
-pub(super) unsafe fn elements<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: the caller guarantees `n` valid elements behind a non-NULL `ptr`.
-        Some(unsafe { std::slice::from_raw_parts(ptr, n) })
     }
 }
 

@@ -76,18 +76,27 @@ unsafe fn guard(
     }
 }
 
+/// The `n` elements of a C array, or `None` for a NULL array with `n` > 0.
+///
+/// # Safety
+/// When not NULL, `ptr` must point to `n` valid elements.
+unsafe fn elements<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if ptr.is_null() {
+        None
+    } else {
+        // SAFETY: the caller guarantees `n` valid elements behind a non-NULL `ptr`.
+        Some(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
 /// A slice from a C array, or a Failure naming the NULL argument.
 ///
 /// # Safety
 /// When not NULL, `ptr` must point to `n` valid elements.
 unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
-    if n == 0 {
-        Ok(&[])
-    } else if ptr.is_null() {
-        Err(Failure::error(format!("{what} is NULL but {n} values were requested")))
-    } else {
-        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
+    unsafe { elements(ptr, n) }.ok_or_else(|| Failure::error(format!("{what} is NULL but {n} values were requested")))
 }
 
 /// A mutable slice from a C array, or a Failure naming the NULL argument.
@@ -202,7 +211,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 .and_then(|scene| Layout::build(&scene).map_err(resources::ResourceError::Scene))
             {
                 Ok(layout) => {
-                    let guid = Description::of(&layout).guid;
+                    let guid = Description::guid_of(&layout);
                     (Arc::new(layout), guid)
                 }
                 Err(e) => return refuse(format!("fmuResourceLocation \"{uri}\": {e}")),
@@ -255,7 +264,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     unsafe {
         let args = |_: &Layout| {
-            let names = match call_log::elements(categories, nCategories) {
+            let names = match elements(categories, nCategories) {
                 None => "NULL".to_string(),
                 Some(ps) => ps
                     .iter()
