@@ -98,9 +98,36 @@ fn load(path: &Path) -> Result<(Scene, Layout, Description), String> {
     Ok((scene, layout, description))
 }
 
-/// Writes the FMU of the scene in `path` around the shared library `library`.
-fn package_scene(path: &Path, library: &[u8]) -> Result<PathBuf, String> {
-    let (scene, layout, description) = load(path)?;
+/// A scene loaded from its file, with its layout and description.
+struct Loaded {
+    scene: Scene,
+    layout: Layout,
+    description: Description,
+}
+
+/// Loads every scene in `paths`, refusing two with one model name: their FMUs and descriptions
+/// would overwrite each other.
+fn load_all(paths: &[PathBuf]) -> Result<Vec<Loaded>, String> {
+    let mut seen = std::collections::BTreeMap::new();
+    let mut loaded = Vec::with_capacity(paths.len());
+    for path in paths {
+        let (scene, layout, description) = load(path)?;
+        if let Some(first) = seen.insert(layout.name.clone(), path.clone()) {
+            return Err(format!(
+                "{} and {} both name the model {}: one would overwrite the other's FMU",
+                first.display(),
+                path.display(),
+                layout.name
+            ));
+        }
+        loaded.push(Loaded { scene, layout, description });
+    }
+    Ok(loaded)
+}
+
+/// Writes the FMU of a loaded scene around the shared library `library`.
+fn package_scene(loaded: Loaded, library: &[u8]) -> Result<PathBuf, String> {
+    let Loaded { scene, layout, description } = loaded;
     let entries = vec![
         ("modelDescription.xml".to_string(), description.xml.as_bytes().to_vec()),
         (format!("binaries/linux64/{}.so", layout.name), library.to_vec()),
@@ -114,30 +141,13 @@ fn package_scene(path: &Path, library: &[u8]) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
-/// Refuses two scenes with one model name: their FMUs and descriptions would overwrite each other.
-fn unique_names(paths: &[PathBuf]) -> Result<(), String> {
-    let mut seen = std::collections::BTreeMap::new();
-    for path in paths {
-        let (_, layout, _) = load(path)?;
-        if let Some(first) = seen.insert(layout.name.clone(), path.clone()) {
-            return Err(format!(
-                "{} and {} both name the model {}: one would overwrite the other's FMU",
-                first.display(),
-                path.display(),
-                layout.name
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// Builds the library once and packages every scene in `paths`.
+/// Builds the library once and packages every scene in `paths` (all checked before the build).
 fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
-    unique_names(paths)?;
+    let scenes = load_all(paths)?;
     let so = build_library(plain)?;
     let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-    for path in paths {
-        println!("wrote {}", package_scene(path, &library)?.display());
+    for loaded in scenes {
+        println!("wrote {}", package_scene(loaded, &library)?.display());
     }
     Ok(())
 }
@@ -163,10 +173,7 @@ fn checked_in_description(layout: &Layout) -> PathBuf {
 }
 
 fn write_descriptions() -> Result<(), String> {
-    let scenes = example_scenes()?;
-    unique_names(&scenes)?;
-    for path in scenes {
-        let (_, layout, description) = load(&path)?;
+    for Loaded { layout, description, .. } in load_all(&example_scenes()?)? {
         let out = checked_in_description(&layout);
         fs::write(&out, &description.xml).map_err(|e| format!("{}: {e}", out.display()))?;
         println!("wrote {}", out.display());
