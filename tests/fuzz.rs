@@ -38,7 +38,7 @@ use std::ptr::{null, null_mut};
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestRunner};
 use support::{ERROR, Fmu, OK};
 
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
@@ -46,6 +46,9 @@ const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
 
 /// Sequences per property unless `PROPTEST_CASES` says otherwise.
 const DEFAULT_CASES: u32 = 1000;
+
+/// The seed of the drawn call sequences unless PROPTEST_RNG_SEED gives another.
+const FIXED_SEED: u64 = 0x005e_edf1_2026;
 
 /// The communication step that makes fmi2DoStep panic (test-only feature).
 #[cfg(feature = "fault-injection")]
@@ -1126,6 +1129,12 @@ fn run(wild: bool) -> BTreeSet<Cell> {
     }
     let mut config = Config { cases: cases(), ..Config::default() };
     config.source_file = Some(file!());
+    // The coverage the tests assert (every function in every state, the discarded step) is a
+    // property of the sequences drawn, so CI draws the same ones every run: a random seed made it
+    // fail about once in tens of runs. PROPTEST_RNG_SEED (read by Config::default) explores others.
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        config.rng_seed = RngSeed::Fixed(FIXED_SEED);
+    }
     let seen = RefCell::new(BTreeSet::new());
     let mut runner = TestRunner::new(config);
     let result = runner.run(&sequence(wild), |ops| {
