@@ -51,6 +51,7 @@ fn causality(c: Causality) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::CalculatedParameter => "calculatedParameter",
     }
 }
 
@@ -120,14 +121,21 @@ fn write_variable(w: &mut Writer<Vec<u8>>, vr: usize, v: &Variable) -> io::Resul
 
 fn write_unknowns(w: &mut Writer<Vec<u8>>, layout: &Layout, tag: &str, inputs_only: bool) -> io::Result<()> {
     w.create_element(tag).write_inner_content(|w| {
-        for (i, v) in layout.variables.iter().enumerate() {
-            if v.causality != Causality::Output {
+        for (i, v) in layout.all().enumerate() {
+            let listed = match v.causality {
+                Causality::Output => true,
+                // InitialUnknowns lists the calculated parameters too (FMI 2.0, 2.2.8).
+                Causality::CalculatedParameter => !inputs_only,
+                Causality::Input | Causality::Parameter => false,
+            };
+            if !listed {
                 continue;
             }
             let deps = v
                 .depends_on
                 .iter()
                 .filter(|&&d| !inputs_only || layout.variables[d as usize].causality == Causality::Input)
+                // (Dependencies are never per-parcel variables, which come after all others.)
                 .map(|&d| d as usize);
             let index = (i + 1).to_string();
             w.create_element("Unknown")
@@ -202,8 +210,8 @@ fn render(layout: &Layout, guid: &str) -> io::Result<String> {
             })?;
             w.create_element("DefaultExperiment").with_attributes(DEFAULT_EXPERIMENT.iter().copied()).write_empty()?;
             w.create_element("ModelVariables").write_inner_content(|w| {
-                for (vr, v) in layout.variables.iter().enumerate() {
-                    write_variable(w, vr, v)?;
+                for (vr, v) in layout.all().enumerate() {
+                    write_variable(w, vr, &v)?;
                 }
                 Ok(())
             })?;

@@ -10,6 +10,7 @@ fn kind(v: &Variable) -> String {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::CalculatedParameter => "calculated parameter",
     };
     let base = v.base.element();
     format!("{causality} ({base})")
@@ -38,6 +39,17 @@ pub fn variable_table_markdown(layout: &Layout) -> String {
     for (vr, v) in layout.variables.iter().enumerate() {
         out += &format!("| `{}` | {vr} | {} | {} | {} | {} |\n", v.name, kind(v), unit(v), start(v), v.description);
     }
+    for p in layout.parcel_templates() {
+        out += &format!(
+            "| `{}` | {} | {} | {} | {} | {} |\n",
+            p.name(),
+            p.references(),
+            kind(p.variable),
+            unit(p.variable),
+            start(p.variable),
+            p.variable.description.replace('#', "i")
+        );
+    }
     out
 }
 
@@ -57,6 +69,17 @@ pub fn index_html(layout: &Layout, description: &Description) -> String {
             escape(unit(v)),
             start(v),
             escape(&v.description)
+        );
+    }
+    for p in layout.parcel_templates() {
+        rows += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&p.name()),
+            p.references(),
+            kind(p.variable),
+            escape(unit(p.variable)),
+            start(p.variable),
+            escape(&p.variable.description.replace('#', "i"))
         );
     }
     format!(

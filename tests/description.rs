@@ -59,8 +59,9 @@ fn round_trip(path: &Path, layout: &Layout, description: &Description) {
     assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
     assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
     assert_eq!(cs.can_serialize_fmu_state, Some(true));
-    assert_eq!(md.model_variables.variables.len(), layout.variables.len());
-    for (vr, (sv, v)) in md.model_variables.variables.iter().zip(&layout.variables).enumerate() {
+    let all: Vec<_> = layout.all().map(|v| v.into_owned()).collect();
+    assert_eq!(md.model_variables.variables.len(), all.len());
+    for (vr, (sv, v)) in md.model_variables.variables.iter().zip(&all).enumerate() {
         assert_eq!(sv.name, v.name);
         assert_eq!(sv.value_reference as usize, vr, "{}", v.name);
         assert_eq!(sv.description.as_deref(), Some(v.description.as_str()));
@@ -68,6 +69,7 @@ fn round_trip(path: &Path, layout: &Layout, description: &Description) {
             Causality::Parameter => schema::Causality::Parameter,
             Causality::Input => schema::Causality::Input,
             Causality::Output => schema::Causality::Output,
+            Causality::CalculatedParameter => schema::Causality::CalculatedParameter,
         };
         assert_eq!(sv.causality, causality, "{}", v.name);
         let variability = match v.variability {
@@ -104,14 +106,21 @@ fn every_scene_lists_every_output_with_its_dependencies() {
 }
 
 fn model_structure(layout: &Layout, description: &Description) {
-    let variables = &layout.variables;
+    let variables: Vec<_> = layout.all().map(|v| v.into_owned()).collect();
     let md = parsed(description);
     let outputs: Vec<usize> =
         variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     let listed: Vec<usize> = md.model_structure.outputs.unknowns.iter().map(|u| u.index as usize).collect();
     assert_eq!(listed, outputs);
+    // InitialUnknowns: the outputs and the calculated parameters (FMI 2.0, 2.2.8).
+    let unknowns: Vec<usize> = variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .map(|(i, _)| i + 1)
+        .collect();
     let initial: Vec<usize> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index as usize).collect();
-    assert_eq!(initial, outputs);
+    assert_eq!(initial, unknowns);
     for u in &md.model_structure.outputs.unknowns {
         let v = &variables[u.index as usize - 1];
         for d in &u.dependencies {
@@ -135,7 +144,7 @@ fn units_and_log_categories_are_declared() {
         let want: Vec<_> = layout.units().iter().map(|u| u.symbol()).collect();
         assert_eq!(names, want, "{}", path.display());
         // Every unit a variable uses is defined, and no other.
-        for v in &layout.variables {
+        for v in layout.all() {
             assert!(v.unit.is_none_or(|u| names.contains(&u.symbol())), "{}", v.name);
         }
     }
@@ -183,6 +192,13 @@ fn checked_in_copies_equal_the_generated_descriptions() {
         "modelDescription/modelDescription.xml is stale: run `cargo xtask description`"
     );
     for (path, layout, description) in scenes() {
+        // As `cargo xtask description`: a cloud of more than 100 parcels has no checked-in copy.
+        if layout.parcels() > 100 {
+            assert!(
+                !Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("modelDescription/{}.xml", layout.name)).exists()
+            );
+            continue;
+        }
         let file = if layout.name == "ParticleDrag" {
             "modelDescription/modelDescription.xml".to_string()
         } else {
@@ -247,13 +263,16 @@ fn guid_is_a_content_hash() {
         // physics: recompute it here.
         let unsigned = description.xml.replacen(g.as_str(), "", 1);
         use sha2::Digest;
-        let physics = format!(
+        let mut physics = format!(
             "drag={} gravity={} buoyancy={} pressure_gradient={}",
             layout.drag.name(),
             layout.gravity,
             layout.buoyancy,
             layout.pressure_gradient
         );
+        if let Some(cloud) = &layout.cloud {
+            physics += &format!(" cloud={cloud:?}");
+        }
         let digest = sha2::Sha256::digest([unsigned.as_bytes(), b"\0", physics.as_bytes()].concat());
         let hex: String = digest[..4].iter().map(|b| format!("{b:02x}")).collect();
         assert_eq!(&g[1..9], hex, "{}", path.display());

@@ -14,7 +14,7 @@ use crate::model::layout::Layout;
 
 /// The name of value reference `vr`, or `vr N (unknown)`.
 fn name(layout: &Layout, vr: u32) -> String {
-    layout.variable(vr).map_or_else(|| format!("vr {vr} (unknown)"), |v| v.name.clone())
+    layout.name_of(vr).unwrap_or_else(|| format!("vr {vr} (unknown)"))
 }
 
 /// `d(name)/dt`, or `d^k(name)/dt^k` for order k ≠ 1.

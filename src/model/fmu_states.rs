@@ -31,6 +31,7 @@ impl Instance {
             master_tolerance: self.master_tolerance,
             solver_next_step: self.solver.next_step(),
             solver_carried_acceleration: self.solver.carried_acceleration().map(Into::into),
+            cloud: self.cloud.clone(),
         }
     }
 
@@ -79,6 +80,16 @@ impl Instance {
         if !times_ok {
             return bad("non-finite or non-positive time, tolerance, step or derivative".into());
         }
+        match (&s.cloud, &self.layout.cloud) {
+            (None, None) => {}
+            (Some(cloud), Some(scene)) => {
+                if let Some(why) = cloud.inconsistency(scene.count) {
+                    return bad(format!("cloud: {why}"));
+                }
+            }
+            (Some(_), None) => return bad("a cloud, but the scene has none".into()),
+            (None, Some(_)) => return bad("no cloud, but the scene has one".into()),
+        }
         if let Some(a) = s.solver_carried_acceleration {
             if !finite(&a) {
                 return bad(format!("non-finite carried velocity-Verlet acceleration {} m/s2", Decimals(&a)));
@@ -110,6 +121,7 @@ impl Instance {
         self.solver = self.configured_integrator();
         self.solver.set_next_step(s.solver_next_step);
         self.solver.set_carried_acceleration(s.solver_carried_acceleration.map(Vec3::from));
+        self.cloud.clone_from(&s.cloud);
         Ok(Status::Ok)
     }
 

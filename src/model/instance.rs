@@ -12,7 +12,8 @@ use crate::decimal::{Decimal, Decimals};
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 
-use super::layout::{Computed, Layout, Quantity, Variable};
+use super::cloud::{Aggregates, Cloud, Coupling, Draw};
+use super::layout::{Computed, Entry, Layout, Quantity, Variable};
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
 use super::snapshot::Snapshot;
@@ -60,8 +61,10 @@ pub struct Instance {
     /// Value of every input and parameter, by value reference (Booleans as 0/1). The slots of
     /// outputs are unused: outputs are computed.
     pub(super) values: Vec<f64>,
-    /// Position and velocity of the particle.
+    /// Position and velocity of the particle (one-particle scenes).
     pub(super) motion: State,
+    /// The parcels (cloud scenes).
+    pub(super) cloud: Option<Cloud>,
     /// Internal steps accepted in the last fmi2DoStep.
     pub(super) steps: u64,
     pub(super) start_time: f64,
@@ -81,6 +84,43 @@ pub struct Instance {
 /// The FMU states an instance keeps at most, so that a master that never frees them cannot
 /// exhaust memory.
 pub const MAX_FMU_STATES: usize = 100_000;
+
+/// The time derivatives of one particle's outputs.
+#[derive(Clone, Copy)]
+struct Rates {
+    velocity: Vec3,
+    acceleration: Vec3,
+    force: Vec3,
+    reynolds: f64,
+}
+
+impl Rates {
+    /// Of a particle at velocity `v` under `problem`.
+    fn of(problem: &Problem, v: Vec3) -> Rates {
+        let w = v - problem.fluid_velocity;
+        let e = problem.drag.evaluate(&w);
+        // dw/dt = a − β·w, and dv/dt = dw/dt + du_f/dt.
+        let w_rate = problem.forcing - e.rate(problem.drag.inverse_mass) * w;
+        let direction = if e.speed > 0.0 { w / e.speed } else { Vec3::zeros() };
+        let speed_rate = direction.dot(&w_rate);
+        Rates {
+            velocity: v,
+            acceleration: w_rate + problem.fluid_acceleration,
+            // d(−k(|w|)·w)/dt = −k·(ẇ + α·(ŵ·ẇ)·ŵ).
+            force: -e.coefficient * (w_rate + e.anisotropy() * speed_rate * direction),
+            reynolds: problem.drag.reynolds_per_speed * speed_rate,
+        }
+    }
+}
+
+/// What one call that reads several outputs computes once.
+#[derive(Default)]
+struct Cache {
+    /// The particle's drag force and Reynolds number.
+    drag: Option<(Vec3, f64)>,
+    /// The cloud outputs.
+    cloud: Option<Aggregates>,
+}
 
 /// `value` of `var` with its unit, for messages.
 fn fmt_value(var: &Variable, value: f64) -> String {
@@ -102,6 +142,7 @@ impl Instance {
             logging: LogCategory::ALL.map(|c| c.on_by_default(logging_on)),
             state: States::INSTANTIATED,
             motion: State { position: Vec3::zeros(), velocity: Vec3::zeros() },
+            cloud: None,
             steps: 0,
             start_time: 0.0,
             time: 0.0,
@@ -125,7 +166,9 @@ impl Instance {
         self.master_tolerance = None;
         self.solver = self.configured_integrator();
         self.input_derivatives = [None; 3];
-        self.load_initial_state();
+        // The scene's start values draw a valid cloud (the layout checked them), so this cannot
+        // fail; a master's values are checked when it reads or initializes.
+        let _ = self.load_initial_state();
     }
 
     /// The scene's variables.
@@ -246,7 +289,7 @@ impl Instance {
                 self.check_value(var, self.values[vr])?;
             }
         }
-        self.load_initial_state();
+        self.load_initial_state()?;
         self.solver = self.configured_integrator();
         self.time = self.start_time;
         self.state = States::STEP_COMPLETE;
@@ -267,20 +310,23 @@ impl Instance {
     }
 
     /// The variable with value reference `vr`, which must be accessed as `base`.
-    fn variable(&self, vr: u32, base: BaseType) -> CallResult<&Variable> {
-        let var = self.layout.variable(vr).ok_or_else(|| {
-            Failure::error(format!(
-                "unknown value reference {vr} (the model has 0..{})",
-                self.layout.variables.len() - 1
-            ))
+    fn variable(&self, vr: u32, base: BaseType) -> CallResult<Entry<'_>> {
+        let entry = self.layout.entry(vr).ok_or_else(|| {
+            Failure::error(format!("unknown value reference {vr} (the model has 0..{})", self.layout.len() - 1))
         })?;
-        if var.base.access() != base {
+        if entry.variable.base.access() != base {
             return Err(Failure::error(format!(
                 "value reference {vr} ({}) is a {:?}, not a {base:?}",
-                var.name, var.base
+                self.name(vr),
+                entry.variable.base
             )));
         }
-        Ok(var)
+        Ok(entry)
+    }
+
+    /// The name of `vr`'s variable, for messages.
+    fn name(&self, vr: u32) -> String {
+        self.layout.name_of(vr).unwrap_or_else(|| format!("vr {vr}"))
     }
 
     /// The value of input or parameter `quantity` (component `c`), if the scene has it.
@@ -306,16 +352,68 @@ impl Instance {
         (-e.coefficient * w, e.reynolds)
     }
 
-    /// The value of output `quantity`, component `c`. `drag` caches the drag outputs over one
-    /// call, which may ask for several of them.
-    fn output(&self, quantity: Quantity, c: usize, drag: &mut Option<(Vec3, f64)>) -> f64 {
-        let mut drag_outputs = || *drag.get_or_insert_with(|| self.drag_outputs());
+    /// The cloud outputs now (computed once per call that reads any).
+    fn aggregates(&self) -> Aggregates {
+        let cloud = self.cloud.as_ref().expect("cloud outputs exist only in cloud scenes");
+        cloud.aggregates(&self.fluid(), &self.forces(), self.fluid_acceleration())
+    }
+
+    /// What parcel `i` puts on the fluid, and its drag.
+    fn coupling(&self, i: usize) -> Coupling {
+        let cloud = self.cloud.as_ref().expect("parcel outputs exist only in cloud scenes");
+        let v = Vec3::from(cloud.motion_of(i).velocity);
+        Coupling::of(&cloud.particle_of(i), v, &self.fluid(), &self.forces(), self.fluid_acceleration())
+    }
+
+    /// The value of output `quantity`, component `c`, of `parcel` for a per-parcel one. `cache`
+    /// holds what one call computes once for several outputs: the drag outputs and the cloud's.
+    fn output(&self, quantity: Quantity, c: usize, parcel: Option<usize>, cache: &mut Cache) -> f64 {
+        let mut drag_outputs = || *cache.drag.get_or_insert_with(|| self.drag_outputs());
+        let parcel_index = || parcel.expect("a per-parcel variable has a parcel");
+        let cloud = || self.cloud.as_ref().expect("cloud outputs exist only in cloud scenes");
         match quantity.computed() {
             Some(Computed::Position) => self.motion.position[c],
             Some(Computed::Velocity) => self.motion.velocity[c],
             Some(Computed::DragForce) => drag_outputs().0[c],
             Some(Computed::Reynolds) => drag_outputs().1,
-            Some(Computed::SolverSteps) => self.steps.min(i32::MAX as u64) as f64,
+            Some(Computed::SolverSteps) => {
+                let steps = self.cloud.as_ref().map_or(self.steps, |cloud| cloud.steps);
+                steps.min(i32::MAX as u64) as f64
+            }
+            Some(Computed::ParcelRadius) => cloud().particle_of(parcel_index()).radius,
+            Some(Computed::ParcelDensity) => cloud().particle_of(parcel_index()).density,
+            Some(Computed::ParcelPosition) => cloud().motion_of(parcel_index()).position[c],
+            Some(Computed::ParcelVelocity) => cloud().motion_of(parcel_index()).velocity[c],
+            Some(Computed::ParcelDragForce) => self.coupling(parcel_index()).drag[c],
+            Some(Computed::ParcelReynolds) => self.coupling(parcel_index()).reynolds,
+            Some(Computed::CloudCount) => cloud().active as f64,
+            Some(Computed::CloudEscapedCount) => cloud().escaped.count as f64,
+            Some(Computed::CloudEscapedMass) => cloud().escaped.mass,
+            Some(Computed::EscapedThrough(face)) => {
+                cloud().escaped.through[crate::scene::Face::ALL.iter().position(|f| *f == face).expect("a face")]
+            }
+            Some(Computed::CloudMeanResidenceTime) => {
+                let e = cloud().escaped;
+                if e.mass > 0.0 { e.mass_time / e.mass } else { 0.0 }
+            }
+            Some(
+                computed @ (Computed::CloudMass
+                | Computed::CloudMeanPosition
+                | Computed::CloudMeanVelocity
+                | Computed::CloudMaxReynolds
+                | Computed::CloudForceOnFluid
+                | Computed::CloudForceCoefficient),
+            ) => {
+                let a = *cache.cloud.get_or_insert_with(|| self.aggregates());
+                match computed {
+                    Computed::CloudMass => a.mass,
+                    Computed::CloudMeanPosition => a.mean_position[c],
+                    Computed::CloudMeanVelocity => a.mean_velocity[c],
+                    Computed::CloudMaxReynolds => a.max_reynolds,
+                    Computed::CloudForceOnFluid => a.force_on_fluid[c],
+                    _ => a.force_coefficient,
+                }
+            }
             None => self.quantity(quantity, c).expect("the layout holds the quantity it names"),
         }
     }
@@ -324,18 +422,19 @@ impl Instance {
     fn get<T>(&mut self, vrs: &[u32], out: &mut [T], base: BaseType, convert: impl Fn(f64) -> T) -> CallResult {
         if self.state == States::INITIALIZATION_MODE {
             // Outputs are "calculated" from the start values as they are now.
-            self.load_initial_state();
+            self.load_initial_state()?;
         }
-        let mut drag = None;
+        let mut cache = Cache::default();
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            let var = self.variable(vr, base)?;
-            let value = self.output(var.quantity, var.component, &mut drag);
+            let entry = self.variable(vr, base)?;
+            let value = self.output(entry.variable.quantity, entry.variable.component, entry.parcel, &mut cache);
             if !value.is_finite() {
+                let (velocity, fluid) = (self.motion.velocity, self.fluid().velocity);
                 return Err(Failure::error(format!(
                     "{} = {value} overflows f64 at the current state and inputs (velocity {} m/s, fluid velocity {} m/s)",
-                    var.name,
-                    Decimals(self.motion.velocity.as_slice()),
-                    Decimals(self.fluid().velocity.as_slice())
+                    self.name(vr),
+                    Decimals(velocity.as_slice()),
+                    Decimals(fluid.as_slice())
                 )));
             }
             *slot = convert(value);
@@ -374,9 +473,9 @@ impl Instance {
         Ok(())
     }
 
-    fn check_settable(&self, var: &Variable) -> CallResult<()> {
+    fn check_settable(&self, vr: u32, var: &Variable) -> CallResult<()> {
         let ok = match var.causality {
-            Causality::Output => false,
+            Causality::Output | Causality::CalculatedParameter => false,
             Causality::Input => true,
             Causality::Parameter => self.state != States::STEP_COMPLETE,
         };
@@ -385,20 +484,24 @@ impl Instance {
         } else {
             let what = match var.causality {
                 Causality::Output => "an output, computed by the FMU",
+                Causality::CalculatedParameter => {
+                    "a calculated parameter, drawn by the FMU from the cloud's parameters"
+                }
                 _ => "a fixed parameter, which cannot change after initialization",
             };
-            Err(Failure::error(format!("{} cannot be set: it is {what}", var.name)))
+            Err(Failure::error(format!("{} cannot be set: it is {what}", self.name(vr))))
         }
     }
 
     /// Writes `values` to `vrs`: all of them or, when one is refused, none.
     fn set(&mut self, vrs: &[u32], values: &[f64], base: BaseType) -> CallResult {
         for (&vr, &value) in vrs.iter().zip(values) {
-            let var = self.variable(vr, base)?;
-            self.check_settable(var)?;
+            let var = self.variable(vr, base)?.variable;
+            self.check_settable(vr, var)?;
             self.check_value(var, value)?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
+            // Only the variables before the per-parcel ones can be set (checked above).
             self.values[vr as usize] = value;
             let var = &self.layout.variables[vr as usize];
             // A value set without a derivative holds until the next communication point.
@@ -485,12 +588,66 @@ impl Instance {
     }
 
     /// Puts the particle at its initial position and velocity.
-    fn load_initial_state(&mut self) {
-        self.motion = State {
-            position: self.vector(Quantity::InitialPosition).expect("every scene has an initial position"),
-            velocity: self.vector(Quantity::InitialVelocity).expect("every scene has an initial velocity"),
-        };
+    fn load_initial_state(&mut self) -> CallResult<()> {
         self.steps = 0;
+        if self.layout.cloud.is_some() {
+            self.cloud = Some(self.draw_cloud()?);
+            return Ok(());
+        }
+        self.motion = State {
+            position: self.vector(Quantity::InitialPosition).expect("a one-particle scene has an initial position"),
+            velocity: self.vector(Quantity::InitialVelocity).expect("a one-particle scene has an initial velocity"),
+        };
+        Ok(())
+    }
+
+    /// The cloud the parameters describe now, at its start.
+    fn draw_cloud(&self) -> CallResult<Cloud> {
+        let scene = self.layout.cloud.as_ref().expect("a cloud scene");
+        let pair = |one: Quantity, median: Quantity, spread: Quantity, min: Quantity, max: Quantity| {
+            let get = |q| self.quantity(q, 0);
+            get(one)
+                .map(|v| [v, 0.0])
+                .or_else(|| Some([get(median)?, get(spread)?]))
+                .or_else(|| Some([get(min)?, get(max)?]))
+        };
+        let radius = pair(
+            Quantity::CloudRadius,
+            Quantity::CloudRadiusMedian,
+            Quantity::CloudRadiusSpread,
+            Quantity::CloudRadiusMin,
+            Quantity::CloudRadiusMax,
+        );
+        let density = pair(
+            Quantity::CloudDensity,
+            Quantity::CloudDensityMedian,
+            Quantity::CloudDensitySpread,
+            Quantity::CloudDensityMin,
+            Quantity::CloudDensityMax,
+        );
+        for (name, spec, values) in
+            [("cloud.radius", &scene.radius, radius), ("cloud.density", &scene.density, density)]
+        {
+            if let (crate::scene::ScalarSpec::Uniform { .. }, Some([lo, hi])) = (spec, values)
+                && lo > hi
+            {
+                return Err(Failure::error(format!(
+                    "{name}.min = {} exceeds {name}.max = {}",
+                    Decimal(lo),
+                    Decimal(hi)
+                )));
+            }
+        }
+        let vector = |q: Quantity| self.vector(q).map(Into::into);
+        let draw = Draw {
+            scene,
+            parcel_size: self.required(Quantity::CloudParcelSize),
+            radius: radius.unwrap_or_default(),
+            density: density.unwrap_or_default(),
+            initial_position: vector(Quantity::CloudInitialPosition),
+            initial_velocity: vector(Quantity::CloudInitialVelocity),
+        };
+        Cloud::draw(&draw).map_err(|e| Failure::error(format!("parcel {}: {}", e.parcel + 1, e.message)))
     }
 
     /// The method the parameters choose, fresh (no step size carried yet).
@@ -550,6 +707,9 @@ impl Instance {
                 self.check_value(var, self.values[vr])?;
             }
         }
+        if self.cloud.is_some() {
+            return self.step_cloud(t, h);
+        }
         let problem = self.problem();
         let mut solver = self.solver;
         let (next, stats) = match solver.advance(&problem, &self.motion, h) {
@@ -596,25 +756,80 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// fmi2DoStep of a cloud scene, the step's arguments checked: every parcel by its own
+    /// integrator (see [`super::cloud`]).
+    fn step_cloud(&mut self, t: f64, h: f64) -> CallResult {
+        let fluid = self.fluid();
+        let a_f = self.fluid_acceleration();
+        let fluid_end = fluid.velocity + a_f * h;
+        if !fluid_end.iter().all(|c| c.is_finite()) {
+            return Err(Failure::error(format!(
+                "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
+                Decimal(t + h),
+                Decimals(fluid.velocity.as_slice()),
+                Decimals(a_f.as_slice())
+            )));
+        }
+        let forces = self.forces();
+        let layout = Arc::clone(&self.layout);
+        let domain = layout.cloud.as_ref().and_then(|c| c.domain.as_ref());
+        let template = self.solver;
+        let start = self.start_time;
+        let cloud = self.cloud.as_mut().expect("a cloud scene");
+        match cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start)) {
+            Ok(()) => {}
+            Err((parcel, e @ SolveError::Unstable { .. })) => {
+                self.state = States::STEP_FAILED;
+                self.log(Status::Discard, LogCategory::StatusDiscard, || {
+                    format!("fmi2DoStep: step from t = {} s discarded: parcel {}: {e}", Decimal(t), parcel + 1)
+                });
+                return Ok(Status::Discard);
+            }
+            Err((parcel, e)) => {
+                return Err(Failure::error(format!(
+                    "integration from t = {} s failed for parcel {}: {e}",
+                    Decimal(t),
+                    parcel + 1
+                )));
+            }
+        }
+        let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
+        self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
+        self.time = t + h;
+        self.log(Status::Ok, LogCategory::Solver, || {
+            let cloud = self.cloud.as_ref().expect("a cloud scene");
+            format!(
+                "t = {} s, {}: {} steps over {} parcels ({} escaped)",
+                Decimal(self.time),
+                self.method().name(),
+                cloud.steps,
+                cloud.active,
+                cloud.escaped.count
+            )
+        });
+        Ok(Status::Ok)
+    }
+
     /// The Real variable `vr` of `causality`, whose derivative of `order` is asked for; only
     /// first derivatives exist (canInterpolateInputs, maxOutputDerivativeOrder = 1).
-    fn first_derivative_of(&self, vr: u32, order: i32, causality: Causality) -> CallResult<&Variable> {
-        let var = self.variable(vr, BaseType::Real)?;
-        if var.causality != causality {
+    fn first_derivative_of(&self, vr: u32, order: i32, causality: Causality) -> CallResult<(Entry<'_>, String)> {
+        let entry = self.variable(vr, BaseType::Real)?;
+        let name = self.name(vr);
+        if entry.variable.causality != causality {
             let what = match causality {
                 Causality::Input => "an input",
                 Causality::Output => "an output",
                 Causality::Parameter => "a parameter",
+                Causality::CalculatedParameter => "a calculated parameter",
             };
-            return Err(Failure::error(format!("{} is not {what}", var.name)));
+            return Err(Failure::error(format!("{name} is not {what}")));
         }
         if order != 1 {
             return Err(Failure::error(format!(
-                "derivative order {order} of {}: only first derivatives are supported",
-                var.name
+                "derivative order {order} of {name}: only first derivatives are supported"
             )));
         }
-        Ok(var)
+        Ok((entry, name))
     }
 
     /// fmi2SetRealInputDerivatives: first derivatives of the fluid velocity inputs, applied
@@ -623,8 +838,8 @@ impl Instance {
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
         let mut updates = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let var = self.first_derivative_of(vr, order, Causality::Input)?;
-            let name = &var.name;
+            let (entry, name) = self.first_derivative_of(vr, order, Causality::Input)?;
+            let var = entry.variable;
             if !value.is_finite() {
                 return Err(Failure::error(format!("d({name})/dt = {} must be finite", Decimal(value))));
             }
@@ -648,36 +863,59 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: first time derivatives of the Real outputs at the current
     /// time (the position's is the velocity, the velocity's the acceleration, and so on).
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
-        let problem = self.problem();
-        let v = self.motion.velocity;
-        let w = v - problem.fluid_velocity;
-        let e = problem.drag.evaluate(&w);
-        // dw/dt = a − β·w, and dv/dt = dw/dt + du_f/dt.
-        let w_rate = problem.forcing - e.rate(problem.drag.inverse_mass) * w;
-        let acceleration = w_rate + problem.fluid_acceleration;
-        let direction = if e.speed > 0.0 { w / e.speed } else { Vec3::zeros() };
-        let speed_rate = direction.dot(&w_rate);
-        // d(−k(|w|)·w)/dt = −k·(ẇ + α·(ŵ·ẇ)·ŵ).
-        let force_rate = -e.coefficient * (w_rate + e.anisotropy() * speed_rate * direction);
+        let single = if self.cloud.is_none() { Some(Rates::of(&self.problem(), self.motion.velocity)) } else { None };
+        let mut aggregates = None;
         for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-            let var = self.first_derivative_of(vr, order, Causality::Output)?;
-            let c = var.component;
-            *slot = match var.quantity.computed() {
-                Some(Computed::Position) => v[c],
-                Some(Computed::Velocity) => acceleration[c],
-                Some(Computed::DragForce) => force_rate[c],
-                Some(Computed::Reynolds) => problem.drag.reynolds_per_speed * speed_rate,
-                Some(Computed::SolverSteps) | None => {
-                    return Err(Failure::error(format!("{} is not a continuous Real output", var.name)));
+            let (entry, name) = self.first_derivative_of(vr, order, Causality::Output)?;
+            let c = entry.variable.component;
+            let parcel = || {
+                let i = entry.parcel.expect("a per-parcel variable has a parcel");
+                let cloud = self.cloud.as_ref().expect("parcel outputs exist only in cloud scenes");
+                let problem =
+                    Problem::new(&cloud.particle_of(i), &self.fluid(), &self.forces(), self.fluid_acceleration());
+                Rates::of(&problem, Vec3::from(cloud.motion_of(i).velocity))
+            };
+            let one = || single.expect("one-particle outputs exist only in one-particle scenes");
+            let mut cloud = || *aggregates.get_or_insert_with(|| self.aggregates());
+            *slot = match entry.variable.quantity.computed() {
+                Some(Computed::Position) => one().velocity[c],
+                Some(Computed::Velocity) => one().acceleration[c],
+                Some(Computed::DragForce) => one().force[c],
+                Some(Computed::Reynolds) => one().reynolds,
+                Some(Computed::ParcelPosition) => parcel().velocity[c],
+                Some(Computed::ParcelVelocity) => parcel().acceleration[c],
+                Some(Computed::ParcelDragForce) => parcel().force[c],
+                Some(Computed::ParcelReynolds) => parcel().reynolds,
+                Some(Computed::CloudMeanPosition) => cloud().mean_velocity[c],
+                Some(Computed::CloudMeanVelocity) => cloud().mean_acceleration[c],
+                // Constant between the steps in which parcels escape.
+                Some(
+                    Computed::CloudMass
+                    | Computed::CloudEscapedMass
+                    | Computed::EscapedThrough(_)
+                    | Computed::CloudMeanResidenceTime,
+                ) => 0.0,
+                Some(Computed::CloudMaxReynolds | Computed::CloudForceOnFluid | Computed::CloudForceCoefficient) => {
+                    return Err(Failure::error(format!(
+                        "{name}: the FMU provides no time derivative of this cloud output"
+                    )));
+                }
+                Some(
+                    Computed::SolverSteps
+                    | Computed::CloudCount
+                    | Computed::CloudEscapedCount
+                    | Computed::ParcelRadius
+                    | Computed::ParcelDensity,
+                )
+                | None => {
+                    return Err(Failure::error(format!("{name} is not a continuous Real output")));
                 }
             };
             if !slot.is_finite() {
                 return Err(Failure::error(format!(
-                    "d({})/dt = {} overflows f64 at the current state and inputs (velocity {} m/s, fluid velocity {} m/s)",
-                    var.name,
+                    "d({name})/dt = {} overflows f64 at the current state and inputs (fluid velocity {} m/s)",
                     slot,
-                    Decimals(v.as_slice()),
-                    Decimals(problem.fluid_velocity.as_slice())
+                    Decimals(self.fluid().velocity.as_slice())
                 )));
             }
         }

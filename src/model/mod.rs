@@ -1,6 +1,7 @@
 //! The model behind the FMU: the variable layout built from a scene, the life cycle, the safe
 //! instance API and its FMU states.
 
+pub mod cloud;
 pub mod fmu_states;
 pub mod instance;
 pub mod layout;

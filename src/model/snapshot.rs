@@ -16,7 +16,7 @@ use sha2::{Digest, Sha256};
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 3;
+pub const FORMAT_VERSION: u16 = 4;
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they
@@ -50,6 +50,9 @@ pub struct Snapshot {
     /// last half-step velocity over the mass); `None` before the first step and for every
     /// other method. Added in format version 2.
     pub solver_carried_acceleration: Option<[f64; 3]>,
+    /// The parcels, in a cloud scene (each with its own step size and carried acceleration).
+    /// Added in format version 4.
+    pub cloud: Option<super::cloud::Cloud>,
 }
 
 fn checksum(bytes: &[u8]) -> [u8; CHECKSUM_LEN] {
@@ -147,6 +150,7 @@ mod tests {
             master_tolerance: None,
             solver_next_step: Some(0.003),
             solver_carried_acceleration: Some([-9.5, -0.0, 5e-324]),
+            cloud: None,
         }
     }
 

@@ -48,6 +48,8 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// Computed by the FMU from parameters (and the scene) at initialization; never set.
+    CalculatedParameter,
 }
 
 /// FMI 2.0 variability.
@@ -89,11 +91,16 @@ pub enum Unit {
     Second,
     /// 1 (dimensionless)
     One,
+    /// kg
+    Kilogram,
+    /// kg/s
+    KilogramPerSecond,
 }
 
 impl Unit {
     /// Every unit, in the order of `<UnitDefinitions>`.
-    pub const ALL: [Unit; 8] = [
+    /// (The cloud's units come last, so that a one-particle scene's description keeps its order.)
+    pub const ALL: [Unit; 10] = [
         Unit::Second,
         Unit::Metre,
         Unit::MetrePerSecond,
@@ -102,6 +109,8 @@ impl Unit {
         Unit::PascalSecond,
         Unit::Newton,
         Unit::One,
+        Unit::Kilogram,
+        Unit::KilogramPerSecond,
     ];
 
     /// The unit's name in the model description.
@@ -115,6 +124,8 @@ impl Unit {
             Unit::Newton => "N",
             Unit::Second => "s",
             Unit::One => "1",
+            Unit::Kilogram => "kg",
+            Unit::KilogramPerSecond => "kg/s",
         }
     }
 
@@ -129,6 +140,8 @@ impl Unit {
             Unit::Newton => &[("kg", 1), ("m", 1), ("s", -2)],
             Unit::Second => &[("s", 1)],
             Unit::One => &[],
+            Unit::Kilogram => &[("kg", 1)],
+            Unit::KilogramPerSecond => &[("kg", 1), ("s", -1)],
         }
     }
 }

@@ -10,12 +10,15 @@
 //!
 //! The scene the default `ParticleDrag.fmu` is built from is [`DEFAULT_SCENE`].
 
+pub mod cloud;
 mod domain;
 mod error;
+pub mod sampling;
 pub mod schema;
 
 use std::ops::Range;
 
+pub use cloud::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 pub use domain::Domain;
 pub use error::SceneError;
 use error::Source;
@@ -120,7 +123,28 @@ impl Effects {
     }
 }
 
-/// The outputs a scene asks for.
+/// The cloud aggregates a scene asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct CloudOutputs {
+    /// `cloud.count`.
+    pub count: bool,
+    /// `cloud.mass`.
+    pub mass: bool,
+    /// `cloud.mean_position.x|y|z`.
+    pub mean_position: bool,
+    /// `cloud.mean_velocity.x|y|z`.
+    pub mean_velocity: bool,
+    /// `cloud.max_reynolds`.
+    pub max_reynolds: bool,
+    /// `cloud.force_on_fluid.x|y|z`.
+    pub force_on_fluid: bool,
+    /// `cloud.force_coefficient`.
+    pub force_coefficient: bool,
+    /// `cloud.escaped_count`, `cloud.escaped_mass`, per face, `cloud.mean_residence_time`.
+    pub escaped: bool,
+}
+
+/// The outputs a scene asks for. In a cloud scene the particle outputs are per parcel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Outputs {
     /// `particle.position.x|y|z`.
@@ -133,18 +157,49 @@ pub struct Outputs {
     pub reynolds: bool,
     /// `solver.steps`.
     pub solver_steps: bool,
+    /// The cloud aggregates (none in a one-particle scene).
+    pub cloud: CloudOutputs,
 }
 
 impl Outputs {
-    /// Every output: what a scene without an `[outputs]` table has.
-    pub const ALL: Outputs =
-        Outputs { position: true, velocity: true, drag_force: true, reynolds: true, solver_steps: true };
+    /// Every output of a one-particle scene: what a scene without an `[outputs]` table has.
+    pub const ALL: Outputs = Outputs {
+        position: true,
+        velocity: true,
+        drag_force: true,
+        reynolds: true,
+        solver_steps: true,
+        cloud: CloudOutputs {
+            count: false,
+            mass: false,
+            mean_position: false,
+            mean_velocity: false,
+            max_reynolds: false,
+            force_on_fluid: false,
+            force_coefficient: false,
+            escaped: false,
+        },
+    };
 }
+
+/// A cloud of more parcels than this has no per-parcel outputs unless the scene lists them.
+pub const PER_PARCEL_OUTPUTS_UP_TO: usize = 100;
 
 /// The names the `[outputs]` table takes, per group.
 pub const PARTICLE_OUTPUTS: [&str; 4] = ["position", "velocity", "drag_force", "reynolds"];
 /// The names the `[outputs]` table takes in `solver`.
 pub const SOLVER_OUTPUTS: [&str; 1] = ["steps"];
+/// The names the `[outputs]` table takes in `cloud` (`escaped` needs a `[cloud.domain]`).
+pub const CLOUD_OUTPUTS: [&str; 8] = [
+    "count",
+    "mass",
+    "mean_position",
+    "mean_velocity",
+    "max_reynolds",
+    "force_on_fluid",
+    "force_coefficient",
+    "escaped",
+];
 
 /// A checked scene.
 #[derive(Clone, Debug, PartialEq)]
@@ -159,8 +214,10 @@ pub struct Scene {
     pub description: Option<String>,
     /// Fluid start values.
     pub fluid: FluidStart,
-    /// Particle start values.
+    /// Particle start values (one-particle scenes).
     pub particle: ParticleStart,
+    /// The cloud, in a cloud scene.
+    pub cloud: Option<CloudScene>,
     /// Solver start values.
     pub solver: SolverStart,
     /// The effects.
@@ -204,6 +261,107 @@ fn is_identifier(name: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
+/// The `[outputs]` table: the groups and names it lists, checked; without the table every
+/// output (a cloud of more than [`PER_PARCEL_OUTPUTS_UP_TO`] parcels: none per parcel).
+fn outputs(
+    source: &Source,
+    raw: Option<toml::Spanned<schema::OutputsSection>>,
+    cloud: Option<&CloudScene>,
+) -> Result<Outputs, SceneError> {
+    let all_cloud = |c: &CloudScene| CloudOutputs {
+        count: true,
+        mass: true,
+        mean_position: true,
+        mean_velocity: true,
+        max_reynolds: true,
+        force_on_fluid: true,
+        force_coefficient: true,
+        escaped: c.domain.is_some(),
+    };
+    let Some(table) = raw else {
+        return Ok(match cloud {
+            None => Outputs::ALL,
+            Some(c) => {
+                let per_parcel = c.count <= PER_PARCEL_OUTPUTS_UP_TO;
+                Outputs {
+                    position: per_parcel,
+                    velocity: per_parcel,
+                    drag_force: per_parcel,
+                    reynolds: per_parcel,
+                    solver_steps: true,
+                    cloud: all_cloud(c),
+                }
+            }
+        });
+    };
+    let table_span = table.span();
+    let table = table.into_inner();
+    let listed = |group: &str, names: &[toml::Spanned<String>], known: &[&str]| {
+        for n in names {
+            if !known.contains(&n.get_ref().as_str()) {
+                return Err(source.error(
+                    Some(n.span()),
+                    &format!("outputs.{group}"),
+                    format!("unknown output \"{}\" (one of: {})", n.get_ref(), known.join(", ")),
+                ));
+            }
+        }
+        Ok(names.iter().map(|n| n.get_ref().clone()).collect::<Vec<String>>())
+    };
+    let particle_names = listed("particle", &table.particle, &PARTICLE_OUTPUTS)?;
+    let solver_names = listed("solver", &table.solver, &SOLVER_OUTPUTS)?;
+    let cloud_names = match (&table.cloud, cloud) {
+        (None, None) => Vec::new(),
+        (None, Some(c)) => {
+            let all = all_cloud(c);
+            CLOUD_OUTPUTS.iter().filter(|n| **n != "escaped" || all.escaped).map(|n| n.to_string()).collect()
+        }
+        (Some(names), None) => {
+            return Err(source.error(Some(names.span()), "outputs.cloud", "cloud outputs need a [cloud] table"));
+        }
+        (Some(names), Some(c)) => {
+            let names = listed("cloud", names.get_ref(), &CLOUD_OUTPUTS)?;
+            if let Some(n) = table.cloud.as_ref().and_then(|t| t.get_ref().iter().find(|n| n.get_ref() == "escaped"))
+                && c.domain.is_none()
+            {
+                return Err(source.error(
+                    Some(n.span()),
+                    "outputs.cloud",
+                    "\"escaped\" needs a [cloud.domain] to escape from",
+                ));
+            }
+            names
+        }
+    };
+    if particle_names.is_empty() && solver_names.is_empty() && cloud_names.is_empty() {
+        return Err(source.error(
+            Some(table_span),
+            "outputs",
+            "lists no output: an FMU needs at least one (leave the table out for every output)",
+        ));
+    }
+    let particle = |name: &str| particle_names.iter().any(|n| n == name);
+    let solver = |name: &str| solver_names.iter().any(|n| n == name);
+    let in_cloud = |name: &str| cloud_names.iter().any(|n| n == name);
+    Ok(Outputs {
+        position: particle("position"),
+        velocity: particle("velocity"),
+        drag_force: particle("drag_force"),
+        reynolds: particle("reynolds"),
+        solver_steps: solver("steps"),
+        cloud: CloudOutputs {
+            count: in_cloud("count"),
+            mass: in_cloud("mass"),
+            mean_position: in_cloud("mean_position"),
+            mean_velocity: in_cloud("mean_velocity"),
+            max_reynolds: in_cloud("max_reynolds"),
+            force_on_fluid: in_cloud("force_on_fluid"),
+            force_coefficient: in_cloud("force_coefficient"),
+            escaped: in_cloud("escaped"),
+        },
+    })
+}
+
 impl Scene {
     /// The scene in `text`, read from `file` (named in every error).
     pub fn parse(file: &str, text: &str) -> Result<Scene, SceneError> {
@@ -225,7 +383,15 @@ impl Scene {
             viscosity: Located::new(f.viscosity, 1.8e-5),
             velocity: Located::new(f.velocity, [0.0; 3]),
         };
-        let p = raw.particle;
+        if let (Some(p), Some(_)) = (&raw.particle, &raw.cloud) {
+            return Err(source.error(
+                Some(p.span()),
+                "particle",
+                "a cloud scene gives its parcels in [cloud]: remove the [particle] table",
+            ));
+        }
+        let cloud = raw.cloud.map(|c| cloud::parse(&source, c)).transpose()?;
+        let p = raw.particle.map(|p| p.into_inner()).unwrap_or_default();
         let particle = ParticleStart {
             radius: Located::new(p.radius, 50e-6),
             density: Located::new(p.density, 2650.0),
@@ -282,43 +448,7 @@ impl Scene {
                 .map(|s| Located::new(s.into_inner().mean_free_path, DEFAULT_MEAN_FREE_PATH)),
         };
 
-        let outputs = match raw.outputs {
-            None => Outputs::ALL,
-            Some(table) => {
-                let table_span = table.span();
-                let table = table.into_inner();
-                let listed = |group: &str, names: &[toml::Spanned<String>], known: &[&str]| {
-                    for n in names {
-                        if !known.contains(&n.get_ref().as_str()) {
-                            return Err(source.error(
-                                Some(n.span()),
-                                &format!("outputs.{group}"),
-                                format!("unknown output \"{}\" (one of: {})", n.get_ref(), known.join(", ")),
-                            ));
-                        }
-                    }
-                    Ok(names.iter().map(|n| n.get_ref().clone()).collect::<Vec<String>>())
-                };
-                let particle_names = listed("particle", &table.particle, &PARTICLE_OUTPUTS)?;
-                let solver_names = listed("solver", &table.solver, &SOLVER_OUTPUTS)?;
-                if particle_names.is_empty() && solver_names.is_empty() {
-                    return Err(source.error(
-                        Some(table_span),
-                        "outputs",
-                        "lists no output: an FMU needs at least one (leave the table out for every output)",
-                    ));
-                }
-                let particle = |name: &str| particle_names.iter().any(|n| n == name);
-                let solver = |name: &str| solver_names.iter().any(|n| n == name);
-                Outputs {
-                    position: particle("position"),
-                    velocity: particle("velocity"),
-                    drag_force: particle("drag_force"),
-                    reynolds: particle("reynolds"),
-                    solver_steps: solver("steps"),
-                }
-            }
-        };
+        let outputs = outputs(&source, raw.outputs, cloud.as_ref())?;
 
         Ok(Scene {
             file: file.to_string(),
@@ -327,6 +457,7 @@ impl Scene {
             description: raw.model.description,
             fluid,
             particle,
+            cloud,
             solver,
             effects,
             outputs,

@@ -19,9 +19,10 @@ pub struct SceneFile {
     /// `[fluid]`: start values of the fluid inputs.
     #[serde(default)]
     pub fluid: FluidSection,
-    /// `[particle]`: start values of the particle parameters.
-    #[serde(default)]
-    pub particle: ParticleSection,
+    /// `[particle]`: start values of the particle parameters (not with `[cloud]`).
+    pub particle: Option<Spanned<ParticleSection>>,
+    /// `[cloud]`: many parcels instead of the one particle.
+    pub cloud: Option<Spanned<super::cloud::CloudSection>>,
     /// `[solver]`: start values of the solver parameters.
     #[serde(default)]
     pub solver: SolverSection,
@@ -150,10 +151,12 @@ pub struct SlipCorrectionSection {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OutputsSection {
-    /// Of `position`, `velocity`, `drag_force`, `reynolds`.
+    /// Of `position`, `velocity`, `drag_force`, `reynolds` (per parcel in a cloud scene).
     #[serde(default)]
     pub particle: Vec<Spanned<String>>,
     /// Of `steps`.
     #[serde(default)]
     pub solver: Vec<Spanned<String>>,
+    /// Of the cloud aggregates ([`super::CLOUD_OUTPUTS`]; cloud scenes only).
+    pub cloud: Option<Spanned<Vec<Spanned<String>>>>,
 }

@@ -53,7 +53,14 @@ fn outputs_are_exactly_the_ones_listed() {
     let scene = parse("[model]\nname = \"A\"\n[outputs]\nparticle = [\"position\", \"reynolds\"]\n").unwrap();
     assert_eq!(
         scene.outputs,
-        Outputs { position: true, velocity: false, drag_force: false, reynolds: true, solver_steps: false }
+        Outputs {
+            position: true,
+            velocity: false,
+            drag_force: false,
+            reynolds: true,
+            solver_steps: false,
+            cloud: CloudOutputs::default()
+        }
     );
 }
 
@@ -97,4 +104,66 @@ fn a_scene_without_a_model_or_its_name_is_refused_naming_the_missing_key() {
     assert!(e.message.contains("missing field"), "{e}");
     let e = parse("[fluid]\ndensity = 1.0\n[model]\ndescription = \"no name\"\n").unwrap_err();
     assert_eq!(e.key, "model.name", "{e}");
+}
+
+#[test]
+fn bad_clouds_are_refused_with_the_line_and_the_key() {
+    let cloud = |body: &str| format!("[model]\nname = \"A\"\n[cloud]\ncount = 3\n{body}");
+    refused(&cloud("radius = [1e-5, 2e-5]\n"), 5, "cloud.radius", "lists 2 values for cloud.count = 3");
+    refused(&cloud("radius = { gamma = { k = 2.0 } }\n"), 5, "cloud.radius", "unknown form \"gamma\"");
+    refused(&cloud("radius = { lognormal = { median = 1e-5 } }\n"), 5, "cloud.radius", "needs \"geometric_std\"");
+    refused(
+        &cloud("radius = { lognormal = { median = 1e-5, geometric_std = 2.0, min = 3e-5, max = 2e-5 } }\n"),
+        5,
+        "cloud.radius",
+        "min < max",
+    );
+    refused(&cloud("density = { uniform = { min = 3.0, max = 2.0 } }\n"), 5, "cloud.density", "min <= max");
+    refused(&cloud("radius = [1e-5, -2e-5, 1e-5]\n"), 5, "cloud.radius", "cloud.radius[1]");
+    refused(&cloud("initial_position = [[0.0, 0.0, 0.0]]\n"), 5, "cloud.initial_position", "lists 1 values");
+    refused(&cloud("initial_velocity = { box = { min = [1.0, 0.0, 0.0] } }\n"), 5, "cloud.initial_velocity", "\"max\"");
+    refused(&cloud("spin = 1.0\n"), 5, "cloud.spin", "unknown field");
+    refused("[model]\nname = \"A\"\n[cloud]\ncount = 0\n", 4, "cloud.count", "between 1 and");
+    refused(
+        "[model]\nname = \"A\"\n[particle]\nradius = 1e-5\n[cloud]\ncount = 2\n",
+        3,
+        "particle",
+        "remove the [particle] table",
+    );
+    refused(
+        &cloud("initial_position = [0.0, 0.0, 5.0]\n[cloud.domain]\nmin = [0.0, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n"),
+        6,
+        "cloud.domain",
+        "outside cloud.domain",
+    );
+    refused(
+        &cloud("[cloud.domain]\nmin = [0.0, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\nfaces = [\"up\"]\n"),
+        8,
+        "cloud.domain.faces",
+        "unknown face \"up\"",
+    );
+    refused(&cloud("[outputs]\ncloud = [\"escaped\"]\n"), 6, "outputs.cloud", "needs a [cloud.domain]");
+    refused("[model]\nname = \"A\"\n[outputs]\ncloud = [\"mass\"]\n", 4, "outputs.cloud", "need a [cloud] table");
+}
+
+#[test]
+fn a_cloud_takes_every_form_and_its_outputs_default_by_size() {
+    let scene = parse(
+        "[model]\nname = \"A\"\n[cloud]\ncount = 2\nseed = 5\nradius = [1e-5, 2e-5]\n\
+         density = { lognormal = { median = 2000.0, geometric_std = 1.2 } }\n\
+         initial_position = { box = { min = [0.0, 0.0, 0.0], max = [1.0, 1.0, 1.0] } }\n\
+         initial_velocity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]\n",
+    )
+    .unwrap();
+    let cloud = scene.cloud.as_ref().unwrap();
+    assert_eq!((cloud.count, cloud.seed, cloud.parcel_size.value), (2, 5, 1.0));
+    assert!(matches!(&cloud.radius, ScalarSpec::List(r, _) if r == &vec![1e-5, 2e-5]));
+    assert!(matches!(cloud.density, ScalarSpec::Lognormal { min: None, max: None, .. }));
+    assert!(matches!(cloud.initial_position, VectorSpec::Box { .. }));
+    assert!(matches!(&cloud.initial_velocity, VectorSpec::List(v) if v.len() == 2));
+    // 2 parcels: every per-parcel output; no domain: nothing escapes.
+    assert!(scene.outputs.position && scene.outputs.reynolds && scene.outputs.cloud.force_coefficient);
+    assert!(!scene.outputs.cloud.escaped);
+    let big = parse("[model]\nname = \"B\"\n[cloud]\ncount = 101\n").unwrap();
+    assert!(!big.outputs.position && !big.outputs.drag_force && big.outputs.cloud.mass && big.outputs.solver_steps);
 }

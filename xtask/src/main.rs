@@ -172,8 +172,16 @@ fn checked_in_description(layout: &Layout) -> PathBuf {
     root().join("modelDescription").join(file)
 }
 
+/// Clouds of more parcels than this have no checked-in description: theirs lists every parcel's
+/// drawn radius and density (megabytes), and lives in the `.fmu` only.
+const CHECKED_IN_UP_TO_PARCELS: usize = 100;
+
 fn write_descriptions() -> Result<(), String> {
     for Loaded { layout, description, .. } in load_all(&example_scenes()?)? {
+        if layout.parcels() > CHECKED_IN_UP_TO_PARCELS {
+            println!("skipped {} ({} parcels: its description lives in its .fmu)", layout.name, layout.parcels());
+            continue;
+        }
         let out = checked_in_description(&layout);
         fs::write(&out, &description.xml).map_err(|e| format!("{}: {e}", out.display()))?;
         println!("wrote {}", out.display());

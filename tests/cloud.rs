@@ -1,0 +1,340 @@
+//! Clouds: many parcels in one instance, against the one-particle model and independent sums.
+
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+use particle_drag_fmu::description::Description;
+use particle_drag_fmu::model::layout::Layout;
+use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
+use particle_drag_fmu::scene::Scene;
+
+struct Quiet;
+impl LogSink for Quiet {
+    fn log(&self, _: Status, _: LogCategory, _: &str) {}
+}
+
+/// An initialized instance of the scene `text`.
+fn instance(text: &str) -> Instance {
+    let layout = Arc::new(Layout::build(&Scene::parse("test.toml", text).unwrap()).unwrap());
+    let guid = Description::of(&layout).guid;
+    let mut i = Instance::new(layout, guid, false, Box::new(Quiet));
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i
+}
+
+fn vr(i: &Instance, name: &str) -> u32 {
+    i.layout().find(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+fn get(i: &mut Instance, name: &str) -> f64 {
+    let vr = vr(i, name);
+    let mut out = [0.0];
+    i.get_real(&[vr], &mut out).unwrap();
+    out[0]
+}
+
+fn set(i: &mut Instance, name: &str, value: f64) {
+    let vr = vr(i, name);
+    i.set_real(&[vr], &[value]).unwrap();
+}
+
+fn run(i: &mut Instance, steps: usize, h: f64) {
+    for _ in 0..steps {
+        let t = i.last_successful_time();
+        assert_eq!(i.do_step(t, h).unwrap(), Status::Ok);
+    }
+}
+
+fn vector(i: &mut Instance, stem: &str) -> [f64; 3] {
+    ["x", "y", "z"].map(|c| get(i, &format!("{stem}.{c}")))
+}
+
+const PHYSICS: &str = "[fluid]\nvelocity = [0.1, 0.0, 0.4]\n[effects.gravity]\n[effects.buoyancy]\n\
+                       [effects.pressure_gradient]\n[effects.added_mass]\n";
+
+fn one_particle(method: &str) -> String {
+    format!(
+        "[model]\nname = \"One\"\n{PHYSICS}[particle]\nradius = 4e-5\ndensity = 2500.0\n\
+         initial_position = [0.0, 0.0, 1.0]\ninitial_velocity = [0.3, 0.1, 0.0]\n\
+         [solver]\nmethod = \"{method}\"\nstep = 1e-3\n"
+    )
+}
+
+fn identical_cloud(method: &str, count: usize) -> String {
+    format!(
+        "[model]\nname = \"Many\"\n{PHYSICS}[cloud]\ncount = {count}\nparcel_size = 3.0\nradius = 4e-5\n\
+         density = 2500.0\ninitial_position = [0.0, 0.0, 1.0]\ninitial_velocity = [0.3, 0.1, 0.0]\n\
+         [solver]\nmethod = \"{method}\"\nstep = 1e-3\n[outputs]\nparticle = [\"position\", \"velocity\", \"drag_force\"]\nsolver = [\"steps\"]\n"
+    )
+}
+
+const METHODS: [&str; 7] = [
+    "exponential_rosenbrock",
+    "exponential_euler",
+    "velocity_verlet",
+    "explicit_euler",
+    "rk4",
+    "dopri5",
+    "exponential_rosenbrock_43",
+];
+
+#[test]
+fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
+    for method in METHODS {
+        let mut one = instance(&one_particle(method));
+        let mut many = instance(&identical_cloud(method, 5));
+        for i in [&mut one, &mut many] {
+            // An accelerating fluid exercises the pressure-gradient and added-mass forces too.
+            set(i, "fluid.acceleration.z", 0.5);
+        }
+        for step in 0..30 {
+            run(&mut one, 1, 0.01);
+            run(&mut many, 1, 0.01);
+            let want = [vector(&mut one, "particle.position"), vector(&mut one, "particle.velocity")];
+            for p in 1..=5 {
+                let got = [
+                    vector(&mut many, &format!("particle[{p}].position")),
+                    vector(&mut many, &format!("particle[{p}].velocity")),
+                ];
+                // Exponential Euler at a fixed step runs in vector lanes in a cloud: its math
+                // functions differ from libm's by an ulp or so; every other method runs the
+                // one-particle kernel.
+                if method == "exponential_euler" {
+                    for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
+                        assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}, step {step}: {g} vs {w}");
+                    }
+                } else {
+                    assert_eq!(got, want, "{method}, step {step}, parcel {p}");
+                }
+            }
+            let drag = vector(&mut one, "particle.drag_force");
+            let got = vector(&mut many, "particle[3].drag_force");
+            for (g, w) in got.iter().zip(&drag) {
+                assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}: drag {got:?} vs {drag:?}");
+            }
+        }
+        assert_eq!(get_integer(&mut many, "solver.steps"), 5 * get_integer(&mut one, "solver.steps"), "{method}");
+    }
+}
+
+/// k(|w|) of Schiller–Naumann drag, written out from the LAMMPS documentation.
+fn drag_coefficient(radius: f64, slip: f64, rho_f: f64, mu: f64) -> (f64, f64) {
+    let re = rho_f * slip * 2.0 * radius / mu;
+    let q = 0.15 * re.powf(0.687);
+    let k = 6.0 * PI * mu * radius * (1.0 + q);
+    // α = d ln k / d ln |w|.
+    (k, 0.687 * q / (1.0 + q))
+}
+
+fn polydisperse(count: usize, seed: u64, extra: &str) -> String {
+    format!(
+        "[model]\nname = \"Poly\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = {count}\nparcel_size = 50.0\n\
+         seed = {seed}\nradius = {{ lognormal = {{ median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 }} }}\n\
+         density = {{ uniform = {{ min = 2000.0, max = 3000.0 }} }}\n\
+         initial_position = {{ box = {{ min = [0.0, 0.0, 0.0], max = [1.0, 1.0, 1.0] }} }}\n\
+         initial_velocity = [0.0, 0.0, -0.2]\n[effects.gravity]\n[effects.buoyancy]\n{extra}"
+    )
+}
+
+#[test]
+fn the_force_on_the_fluid_is_minus_the_sum_of_the_parcels_drag_and_its_coefficient_its_derivative() {
+    let mut i = instance(&polydisperse(
+        40,
+        7,
+        "[outputs]\nparticle = [\"velocity\"]\ncloud = [\"force_on_fluid\", \"force_coefficient\", \"mass\"]\n",
+    ));
+    run(&mut i, 5, 0.002);
+    let (rho_f, mu) = (1.2, 1.8e-5);
+    let u = 0.3;
+    let mut force = [0.0; 3];
+    let mut coefficient = 0.0;
+    let mut mass = 0.0;
+    for p in 1..=40 {
+        let r = get(&mut i, &format!("particle[{p}].radius"));
+        let rho_p = get(&mut i, &format!("particle[{p}].density"));
+        let v = vector(&mut i, &format!("particle[{p}].velocity"));
+        let w = [v[0], v[1], v[2] - u];
+        let slip = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+        let (k, alpha) = drag_coefficient(r, slip, rho_f, mu);
+        for c in 0..3 {
+            // The gas feels +k·w per particle: the reaction to the drag −k·w.
+            force[c] += 50.0 * k * w[c];
+        }
+        coefficient += 50.0 * k * (1.0 + alpha);
+        mass += 50.0 * rho_p * 4.0 / 3.0 * PI * r.powi(3);
+    }
+    let got = vector(&mut i, "cloud.force_on_fluid");
+    for c in 0..3 {
+        assert!((got[c] - force[c]).abs() <= 1e-12 * force[2].abs(), "component {c}: {got:?} vs {force:?}");
+    }
+    let got = get(&mut i, "cloud.force_coefficient");
+    assert!((got / coefficient - 1.0).abs() < 1e-12, "{got} vs {coefficient}");
+    assert!((get(&mut i, "cloud.mass") / mass - 1.0).abs() < 1e-13);
+    // Every slip is vertical (the parcels move along z only), so d(force_on_fluid.z)/d(u_z) is
+    // minus the coefficient: a central difference of the FMU's own output, Richardson-extrapolated.
+    let at = |i: &mut Instance, du: f64| {
+        set(i, "fluid.velocity.z", u + du);
+        get(i, "cloud.force_on_fluid.z")
+    };
+    let central = |i: &mut Instance, d: f64| (at(i, d) - at(i, -d)) / (2.0 * d);
+    let d = 1e-4;
+    let fd = (4.0 * central(&mut i, d / 2.0) - central(&mut i, d)) / 3.0;
+    assert!((-fd / coefficient - 1.0).abs() < 1e-8, "finite difference {fd} vs -{coefficient}");
+}
+
+#[test]
+fn no_output_bit_depends_on_the_number_of_threads() {
+    let text = polydisperse(3000, 11, "[solver]\nmethod = \"dopri5\"\n");
+    let outputs = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut i = instance(&text);
+            run(&mut i, 10, 0.01);
+            let layout = i.layout().clone();
+            let vrs: Vec<u32> = (0..layout.len() as u32)
+                .filter(|&vr| {
+                    let v = layout.variable(vr).unwrap();
+                    v.base == particle_drag_fmu::model::variables::BaseType::Real
+                })
+                .collect();
+            let mut out = vec![0.0; vrs.len()];
+            i.get_real(&vrs, &mut out).unwrap();
+            out.iter().map(|x| x.to_bits()).collect::<Vec<u64>>()
+        })
+    };
+    let one = outputs(1);
+    assert_eq!(one, outputs(2));
+    assert_eq!(one, outputs(3));
+}
+
+#[test]
+fn the_same_seed_draws_the_same_cloud_and_another_seed_another() {
+    let radii = |seed: u64| {
+        let mut i = instance(&polydisperse(50, seed, ""));
+        (1..=50).map(|p| get(&mut i, &format!("particle[{p}].radius"))).collect::<Vec<f64>>()
+    };
+    let a = radii(3);
+    assert_eq!(a, radii(3));
+    assert_ne!(a, radii(4));
+    assert!(a.iter().all(|r| (1e-5..=1e-4).contains(r)), "{a:?}");
+}
+
+#[test]
+fn fmu_states_and_reset_bring_the_whole_cloud_back_to_the_bit() {
+    let mut i = instance(&polydisperse(300, 5, "[outputs]\nparticle = [\"position\"]\n"));
+    run(&mut i, 3, 0.01);
+    let handle = i.get_fmu_state(None).unwrap();
+    let bytes = i.serialize_fmu_state(handle).unwrap();
+    run(&mut i, 7, 0.01);
+    let end = vector(&mut i, "particle[123].position");
+    i.set_fmu_state(handle).unwrap();
+    run(&mut i, 7, 0.01);
+    assert_eq!(vector(&mut i, "particle[123].position"), end);
+    // Through the bytes, in another instance.
+    let mut other = instance(&polydisperse(300, 5, "[outputs]\nparticle = [\"position\"]\n"));
+    let restored = other.deserialize_fmu_state(&bytes, None).unwrap();
+    other.set_fmu_state(restored).unwrap();
+    run(&mut other, 7, 0.01);
+    assert_eq!(vector(&mut other, "particle[123].position"), end);
+    // Reset draws the cloud again.
+    let start = {
+        let mut fresh = instance(&polydisperse(300, 5, "[outputs]\nparticle = [\"position\"]\n"));
+        vector(&mut fresh, "particle[123].position")
+    };
+    i.reset().unwrap();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    assert_eq!(vector(&mut i, "particle[123].position"), start);
+}
+
+/// The terminal slip speed of a sphere in air under gravity and buoyancy, by bisection on the
+/// force balance k(w)·w = (m − ρf·V)·g written out from the LAMMPS documentation.
+fn terminal_speed(radius: f64, rho_p: f64) -> f64 {
+    let (rho_f, mu, g) = (1.2, 1.8e-5, 9.80665);
+    let weight = (rho_p - rho_f) * 4.0 / 3.0 * PI * radius.powi(3) * g;
+    let (mut lo, mut hi) = (0.0_f64, 1e3_f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if drag_coefficient(radius, mid, rho_f, mu).0 * mid < weight {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn parcels_from_a_tenth_of_a_micrometre_to_two_millimetres_reach_their_terminal_velocities() {
+    let radii: Vec<f64> = (0..12).map(|k| 1e-7 * (2e-3_f64 / 1e-7).powf(k as f64 / 11.0)).collect();
+    let list = radii.iter().map(|r| format!("{r:e}")).collect::<Vec<_>>().join(", ");
+    let text = format!(
+        "[model]\nname = \"Span\"\n[cloud]\ncount = 12\nradius = [{list}]\ndensity = 2650.0\n\
+         initial_velocity = [0.0, 0.0, 0.0]\n[effects.gravity]\n[effects.buoyancy]\n[solver]\ntolerance = 1e-12\n\
+         [outputs]\nparticle = [\"velocity\"]\n"
+    );
+    let mut i = instance(&text);
+    // 2 mm sand in air: τ ≈ 1.6 s; 40 s is 25 of its relaxation times.
+    for _ in 0..40 {
+        run(&mut i, 10, 0.1);
+        for p in 1..=12 {
+            assert!(vector(&mut i, &format!("particle[{p}].velocity")).iter().all(|c| c.is_finite()));
+        }
+    }
+    for (p, r) in radii.iter().enumerate() {
+        let v = vector(&mut i, &format!("particle[{}].velocity", p + 1));
+        let want = terminal_speed(*r, 2650.0);
+        assert!((-v[2] / want - 1.0).abs() < 1e-9, "r = {r:e}: {} vs {want}", -v[2]);
+        assert_eq!([v[0], v[1]], [0.0, 0.0]);
+    }
+}
+
+#[test]
+fn in_a_riser_the_fines_leave_through_the_top_and_the_coarse_through_the_bottom() {
+    let text = "[model]\nname = \"Cut\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = 200\nparcel_size = 10.0\n\
+                seed = 9\nradius = { lognormal = { median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 } }\n\
+                density = 2650.0\ninitial_position = { box = { min = [0.0, 0.0, 0.4], max = [0.0, 0.0, 0.6] } }\n\
+                [cloud.domain]\nmin = [-0.1, -0.1, 0.0]\nmax = [0.1, 0.1, 1.0]\nfaces = [\"top\", \"bottom\"]\n\
+                [effects.gravity]\n[effects.buoyancy]\n[outputs]\nparticle = [\"position\"]\n";
+    let mut i = instance(text);
+    run(&mut i, 300, 0.1);
+    let mut top = 0.0;
+    let mut bottom = 0.0;
+    let mut escaped = 0;
+    for p in 1..=200 {
+        let r = get(&mut i, &format!("particle[{p}].radius"));
+        let m = 10.0 * 2650.0 * 4.0 / 3.0 * PI * r.powi(3);
+        let z = get(&mut i, &format!("particle[{p}].position.z"));
+        let rises = terminal_speed(r, 2650.0) < 0.3;
+        // A parcel whose rise or fall speed |u − v_t| is too small to cover the 0.6 m from its
+        // start to the far face in 30 s (less a second for its transient) may still be inside.
+        let clear = (0.3 - terminal_speed(r, 2650.0)).abs() * 29.0 > 0.6;
+        if z > 1.0 {
+            assert!(rises, "parcel {p} (r = {r:e}) left through the top");
+            top += m;
+            escaped += 1;
+        } else if z < 0.0 {
+            assert!(!rises, "parcel {p} (r = {r:e}) left through the bottom");
+            bottom += m;
+            escaped += 1;
+        } else {
+            assert!(!clear, "parcel {p} (r = {r:e}) is still in the riser at z = {z}");
+        }
+    }
+    assert_eq!(get_integer(&mut i, "cloud.escaped_count"), escaped);
+    assert_eq!(get_integer(&mut i, "cloud.count"), 200 - escaped);
+    assert!((get(&mut i, "cloud.escaped_mass.top") / top - 1.0).abs() < 1e-12);
+    assert!((get(&mut i, "cloud.escaped_mass.bottom") / bottom - 1.0).abs() < 1e-12);
+    assert!(top > 0.0 && bottom > 0.0, "the cut lies inside the distribution: {top} up, {bottom} down");
+    assert!(get(&mut i, "cloud.mean_residence_time") > 0.0);
+}
+
+fn get_integer(i: &mut Instance, name: &str) -> i32 {
+    let vr = vr(i, name);
+    let mut out = [0];
+    i.get_integer(&[vr], &mut out).unwrap();
+    out[0]
+}
