@@ -338,3 +338,34 @@ fn get_integer(i: &mut Instance, name: &str) -> i32 {
     i.get_integer(&[vr], &mut out).unwrap();
     out[0]
 }
+
+#[test]
+fn output_derivatives_of_a_cloud_match_its_motion() {
+    let mut i = instance(&polydisperse(30, 2, "[outputs]\nparticle = [\"velocity\"]\n"));
+    run(&mut i, 2, 0.001);
+    let names = ["particle[7].velocity.z", "cloud.mean_position.z", "cloud.mean_velocity.z", "cloud.mass"];
+    let vrs: Vec<u32> = names.iter().map(|n| vr(&i, n)).collect();
+    let mut rates = [0.0; 4];
+    i.get_real_output_derivatives(&vrs, &[1; 4], &mut rates).unwrap();
+    assert_eq!(rates[1], get(&mut i, "cloud.mean_velocity.z"), "d(mean position)/dt is the mean velocity");
+    assert_eq!(rates[3], 0.0, "no parcel leaves: the mass is constant");
+    // The accelerations against a central difference in time, through FMU states.
+    let h = 1e-6;
+    let at = |i: &mut Instance, t: f64| {
+        let handle = i.get_fmu_state(None).unwrap();
+        run(i, 1, t);
+        let v = [get(i, names[0]), get(i, names[2])];
+        i.set_fmu_state(handle).unwrap();
+        v
+    };
+    let (ahead, further) = (at(&mut i, h), at(&mut i, 2.0 * h));
+    let now = [get(&mut i, names[0]), get(&mut i, names[2])];
+    for (k, rate) in [rates[0], rates[2]].into_iter().enumerate() {
+        // Second-order one-sided difference: (−3 f0 + 4 f1 − f2)/(2h).
+        let fd = (-3.0 * now[k] + 4.0 * ahead[k] - further[k]) / (2.0 * h);
+        assert!((fd - rate).abs() <= 1e-5 * rate.abs(), "{}: {rate} vs {fd}", [names[0], names[2]][k]);
+    }
+    let vr = vr(&i, "cloud.force_on_fluid.z");
+    let err = i.get_real_output_derivatives(&[vr], &[1], &mut [0.0]).unwrap_err();
+    assert!(err.message.contains("no time derivative"), "{}", err.message);
+}

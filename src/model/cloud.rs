@@ -17,7 +17,8 @@ use serde::{Deserialize, Serialize};
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
-use crate::solver::{Integrator, Method, Problem, SolveError, State};
+use crate::solver::batch::{self, BatchProblem, BatchState};
+use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError, State};
 
 /// From this many active parcels on, a step and the sums run on all cores.
 ///
@@ -111,6 +112,26 @@ pub struct Cloud {
     pub escaped: Escaped,
     /// Internal steps of the last communication step, summed over the parcels.
     pub steps: u64,
+    /// Where a step computes the new motion (kept between steps so that none allocates).
+    #[serde(skip)]
+    scratch: Scratch,
+}
+
+/// Working memory of [`Cloud::advance`]: not part of the cloud's state, so a copy (an FMU state)
+/// starts without it and two clouds compare equal whatever it holds.
+#[derive(Debug, Default)]
+struct Scratch(Vec<Motion>);
+
+impl Clone for Scratch {
+    fn clone(&self) -> Self {
+        Scratch::default()
+    }
+}
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// The cloud's parameters as the instance holds them now.
@@ -208,6 +229,7 @@ impl Cloud {
             active: n,
             escaped: Escaped::default(),
             steps: 0,
+            scratch: Scratch::default(),
         })
     }
 
@@ -293,37 +315,58 @@ impl Cloud {
         times: (f64, f64),
     ) -> Result<(), (usize, SolveError)> {
         let active = self.active;
-        let mut next = self.motion[..active].to_vec();
-        let particles = &self.particles[..active];
-        let step =
-            |(k, (motion, particles)): (usize, (&mut [Motion], &[[f64; 2]]))| -> Result<u64, (usize, SolveError)> {
-                let mut steps = 0;
-                for (j, (m, p)) in motion.iter_mut().zip(particles).enumerate() {
-                    let particle = Particle { radius: p[0], density: p[1] };
-                    let problem = Problem::new(&particle, fluid, forces, a_f);
-                    let mut integrator = m.integrator(template);
-                    let (state, stats) = integrator.advance(&problem, &m.state(), h).map_err(|e| (k * CHUNK + j, e))?;
-                    m.remember(&state, &integrator);
-                    steps += stats.accepted;
-                }
-                Ok(steps)
-            };
-        let results: Vec<Result<u64, (usize, SolveError)>> = if active >= PARALLEL_FROM {
-            next.par_chunks_mut(CHUNK).zip(particles.par_chunks(CHUNK)).enumerate().map(step).collect()
-        } else {
-            next.chunks_mut(CHUNK).zip(particles.chunks(CHUNK)).enumerate().map(step).collect()
-        };
-        let mut steps = 0;
-        for r in results {
-            steps += r.map_err(|(s, e)| (self.id[s] as usize, e))?;
+        // Stepped into a copy, kept only when every parcel succeeded.
+        // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
+        // chunk reads the old motion and writes the new (one pass over memory each way), and a
+        // cloud with no escapes swaps the buffers instead of copying back.
+        let mut next = std::mem::take(&mut self.scratch.0);
+        if next.len() != self.motion.len() {
+            next.clone_from(&self.motion);
         }
-        self.steps = steps;
+        let particles = &self.particles[..active];
+        let old = &self.motion[..active];
+        let vector_step = match template {
+            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
+            _ => None,
+        };
+        type Chunk<'c> = (usize, ((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]));
+        let step = |(k, ((new, old), particles)): Chunk| {
+            let offset = k * CHUNK;
+            match vector_step {
+                Some(step) => lanes_chunk(old, new, particles, fluid, forces, a_f, h, step),
+                None => scalar_chunk(old, new, particles, fluid, forces, a_f, template, h),
+            }
+            .map_err(|(j, e)| (offset + j, e))
+        };
+        let new = &mut next[..active];
+        let results: Vec<Result<u64, (usize, SolveError)>> = if active >= PARALLEL_FROM {
+            new.par_chunks_mut(CHUNK)
+                .zip(old.par_chunks(CHUNK))
+                .zip(particles.par_chunks(CHUNK))
+                .enumerate()
+                .map(step)
+                .collect()
+        } else {
+            new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK)).enumerate().map(step).collect()
+        };
+        let failed = results.iter().find_map(|r| r.as_ref().err().cloned());
+        if let Some((s, e)) = failed {
+            self.scratch.0 = next;
+            return Err((self.id[s] as usize, e));
+        }
+        self.steps = results.into_iter().map(|r| r.expect("no chunk failed")).sum();
         let gone: Vec<bool> = match domain {
             None => Vec::new(),
-            Some(domain) => next.iter().map(|m| !domain.contains(m.position)).collect(),
+            Some(domain) => next[..active].iter().map(|m| !domain.contains(m.position)).collect(),
         };
         if !gone.iter().any(|g| *g) {
-            self.motion[..active].copy_from_slice(&next);
+            if active == self.motion.len() {
+                std::mem::swap(&mut self.motion, &mut next);
+            } else {
+                // The escaped parcels' motion, behind the active ones, stays where it is.
+                self.motion[..active].copy_from_slice(&next[..active]);
+            }
+            self.scratch.0 = next;
             return Ok(());
         }
         let domain = domain.expect("only a domain removes parcels");
@@ -342,6 +385,7 @@ impl Cloud {
             self.slot[ids[k] as usize] = k as u32;
         }
         self.active = gone.iter().filter(|g| !**g).count();
+        self.scratch.0 = next;
         Ok(())
     }
 
@@ -373,6 +417,86 @@ impl Cloud {
         e.through[Face::ALL.iter().position(|f| *f == face).expect("one of the faces")] += mass;
         e.mass_time += mass * (left_at - start);
     }
+}
+
+/// Advances the parcels of one chunk, each by its own copy of `template`; returns their internal
+/// steps, or the first failing parcel (in the chunk) and its error.
+#[allow(clippy::too_many_arguments)]
+fn scalar_chunk(
+    old: &[Motion],
+    new: &mut [Motion],
+    particles: &[[f64; 2]],
+    fluid: &Fluid,
+    forces: &Forces,
+    a_f: Vec3,
+    template: Integrator,
+    h: f64,
+) -> Result<u64, (usize, SolveError)> {
+    let mut steps = 0;
+    for (j, ((m, before), p)) in new.iter_mut().zip(old).zip(particles).enumerate() {
+        let problem = Problem::new(&Particle { radius: p[0], density: p[1] }, fluid, forces, a_f);
+        let mut integrator = before.integrator(template);
+        let (state, stats) = integrator.advance(&problem, &before.state(), h).map_err(|e| (j, e))?;
+        *m = *before;
+        m.remember(&state, &integrator);
+        steps += stats.accepted;
+    }
+    Ok(steps)
+}
+
+/// Exponential Euler at internal step `step` over one chunk, across the parcels in vector lanes
+/// ([`batch::exponential_euler`]): the same steps as [`scalar_chunk`], to 1e-14.
+#[allow(clippy::too_many_arguments)]
+fn lanes_chunk(
+    old: &[Motion],
+    new: &mut [Motion],
+    particles: &[[f64; 2]],
+    fluid: &Fluid,
+    forces: &Forces,
+    a_f: Vec3,
+    h: f64,
+    step: Option<f64>,
+) -> Result<u64, (usize, SolveError)> {
+    let n = old.len();
+    let mut coefficients = [[0.0; CHUNK]; 6];
+    let mut position = [[0.0; CHUNK]; 3];
+    let mut velocity = [[0.0; CHUNK]; 3];
+    for (j, (m, p)) in old.iter().zip(particles).enumerate() {
+        let problem = Problem::new(&Particle { radius: p[0], density: p[1] }, fluid, forces, a_f);
+        coefficients[0][j] = problem.drag.stokes_coefficient;
+        coefficients[1][j] = problem.drag.reynolds_per_speed;
+        coefficients[2][j] = problem.drag.inverse_mass;
+        for c in 0..3 {
+            coefficients[3 + c][j] = problem.forcing[c];
+            position[c][j] = m.position[c];
+            velocity[c][j] = m.velocity[c];
+        }
+    }
+    let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
+    let problem = BatchProblem {
+        law: forces.drag,
+        stokes_coefficient: &stokes[..n],
+        reynolds_per_speed: &reynolds[..n],
+        inverse_mass: &inverse_mass[..n],
+        forcing: [&fx[..n], &fy[..n], &fz[..n]],
+        fluid_velocity: fluid.velocity.into(),
+        fluid_acceleration: a_f.into(),
+    };
+    let [px, py, pz] = &mut position;
+    let [vx, vy, vz] = &mut velocity;
+    let state = BatchState {
+        position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
+        velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
+    };
+    let steps = batch::exponential_euler(&problem, state, h, step)?;
+    for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
+        *m = Motion {
+            position: [position[0][j], position[1][j], position[2][j]],
+            velocity: [velocity[0][j], velocity[1][j], velocity[2][j]],
+            ..*before
+        };
+    }
+    Ok(steps * n as u64)
 }
 
 /// The cloud outputs that depend on the motion and the inputs.

@@ -16,10 +16,12 @@
 //!   the adaptive methods.
 
 pub mod adaptive;
+pub mod batch;
 pub mod controller;
 pub mod dopri5;
 pub mod exp_rosenbrock;
 pub mod fixed_step;
+pub mod lanes;
 pub mod phi;
 pub mod stats;
 
