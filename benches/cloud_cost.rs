@@ -364,12 +364,6 @@ fn kernel_cases() -> Vec<Case> {
     ]
 }
 
-/// The hook for model-level rows (the cloud model through its own API, when it exists): return
-/// more cases here and they are measured and printed like the others.
-fn model_cases() -> Vec<Case> {
-    Vec::new()
-}
-
 /// The instruction set `wide` was compiled for (its `f64x4` is 256 bits wide at most).
 fn wide_instruction_set() -> &'static str {
     if cfg!(target_feature = "avx512f") {
@@ -413,7 +407,7 @@ fn measure(case: &mut Case, n: usize, options: Options) -> f64 {
 fn main() {
     let options = Options::from_args();
     let sizes = options.sizes();
-    let mut cases: Vec<Case> = reference_cases().into_iter().chain(kernel_cases()).chain(model_cases()).collect();
+    let mut cases: Vec<Case> = reference_cases().into_iter().chain(kernel_cases()).collect();
     println!(
         "Cloud cost: ns per particle-step (median of {} repetitions of >= {} ms); sand 10-100 µm in air, drag only,",
         options.repetitions,
@@ -454,5 +448,126 @@ fn main() {
          state (position, velocity) = {} B; plus, during a call, a copy of the start state ({state} B per particle of the \
          batch) for the rare failing fallback.",
         constants + state
+    );
+    model_rows(&sizes, options);
+}
+
+/// A cloud scene of `n` sand parcels in air, thrown at up to 5 m/s: drag alone, or every effect
+/// (with a fluid acceleration input, so the pressure-gradient and added-mass forces act).
+fn scene(n: usize, full: bool, method: &str) -> String {
+    let effects = if full {
+        "[effects.gravity]\n[effects.buoyancy]\n[effects.pressure_gradient]\n[effects.added_mass]\n\
+         [effects.slip_correction]\n"
+    } else {
+        ""
+    };
+    format!(
+        "[model]\nname = \"Bench\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = {n}\nseed = 3\n\
+         radius = {{ lognormal = {{ median = 3e-5, geometric_std = 1.5, min = 1e-5, max = 1e-4 }} }}\n\
+         initial_velocity = {{ box = {{ min = [-5.0, -5.0, -5.0], max = [5.0, 5.0, 5.0] }} }}\n{effects}\
+         [solver]\nmethod = \"{method}\"\nstep = {STEP:e}\n[outputs]\ncloud = [\"mass\"]\nsolver = [\"steps\"]\n"
+    )
+}
+
+/// Median ns per parcel-step (per internal step of one parcel) of fmi2DoStep-sized steps of
+/// [`INTERVAL`] through the model's safe instance, restarted from its start every few steps.
+fn model_ns(n: usize, full: bool, method: &str, options: Options) -> f64 {
+    use particle_drag_fmu::description::Description;
+    use particle_drag_fmu::model::layout::Layout;
+    use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
+    use particle_drag_fmu::scene::Scene;
+    use std::sync::Arc;
+    struct Quiet;
+    impl LogSink for Quiet {
+        fn log(&self, _: Status, _: LogCategory, _: &str) {}
+    }
+    let layout = Arc::new(Layout::build(&Scene::parse("bench.toml", &scene(n, full, method)).unwrap()).unwrap());
+    let mut i = Instance::new(Arc::clone(&layout), Description::guid_of(&layout), false, Box::new(Quiet));
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    if full {
+        let vr = layout.find("fluid.acceleration.z").unwrap();
+        i.set_real(&[vr], &[0.5]).unwrap();
+    }
+    let steps_vr = layout.find("solver.steps").unwrap();
+    let start = i.get_fmu_state(None).unwrap();
+    let run = |i: &mut Instance, calls: usize| {
+        let mut steps = 0u64;
+        let begin = Instant::now();
+        for call in 0..calls {
+            if call % RESTART == 0 {
+                i.set_fmu_state(start).unwrap();
+            }
+            let t = i.last_successful_time();
+            i.do_step(t, INTERVAL).unwrap();
+            let mut out = [0];
+            i.get_integer(&[steps_vr], &mut out).unwrap();
+            steps += out[0] as u64;
+        }
+        (begin.elapsed().as_secs_f64(), steps)
+    };
+    let mut calls = 1;
+    while run(&mut i, calls).0 < options.min_seconds / 4.0 {
+        calls *= 2;
+    }
+    let (seconds, _) = run(&mut i, calls);
+    let calls = ((options.min_seconds / (seconds / calls as f64)).ceil() as usize).max(1);
+    let mut per: Vec<f64> = (0..options.repetitions)
+        .map(|_| {
+            let (seconds, steps) = run(&mut i, calls);
+            seconds / steps as f64 * 1e9
+        })
+        .collect();
+    per.sort_by(f64::total_cmp);
+    per[per.len() / 2]
+}
+
+/// The cloud model itself (the safe instance: what fmi2DoStep runs), drag only and every effect,
+/// with exponential Euler at a fixed step ([`STEPS`] per doStep) and the default method.
+fn model_rows(sizes: &[usize], options: Options) {
+    let threads = rayon::current_num_threads();
+    let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    println!();
+    println!(
+        "The cloud model (Instance::do_step of {} ms, what fmi2DoStep runs; ns per parcel per internal step; \
+         exponential Euler takes {STEPS} internal steps per doStep, the default method as many as its tolerance needs):",
+        INTERVAL * 1e3
+    );
+    println!();
+    let header: Vec<String> = sizes.iter().map(|n| format!("{:>10}", format!("N = {n}"))).collect();
+    println!("| {:58} | {} |", "", header.join(" | "));
+    println!("|{}|{}", "-".repeat(60), sizes.iter().map(|_| format!("{}|", "-".repeat(12))).collect::<String>());
+    for full in [false, true] {
+        for method in ["exponential_euler", "exponential_rosenbrock"] {
+            let mut per_thread = Vec::new();
+            for pool in [Some(&single), None] {
+                let cells: Vec<f64> = sizes
+                    .iter()
+                    .map(|&n| match pool {
+                        Some(p) => p.install(|| model_ns(n, full, method, options)),
+                        None => model_ns(n, full, method, options),
+                    })
+                    .collect();
+                let name = format!(
+                    "{}, {method}, {}",
+                    if full { "every effect" } else { "drag only" },
+                    if pool.is_some() { "1 thread".to_string() } else { format!("{threads} threads") }
+                );
+                let text: Vec<String> = cells.iter().map(|ns| format!("{ns:>10.2}")).collect();
+                println!("| {name:58} | {} |", text.join(" | "));
+                per_thread.push(cells);
+            }
+            let speedup: Vec<String> =
+                per_thread[0].iter().zip(&per_thread[1]).map(|(a, b)| format!("{:>10.2}", a / b)).collect();
+            println!("| {:58} | {} |", "  speed-up on all threads", speedup.join(" | "));
+        }
+    }
+    let motion = std::mem::size_of::<particle_drag_fmu::model::cloud::Motion>();
+    println!();
+    println!(
+        "Model memory per parcel: motion {motion} B (position, velocity, next step, carried force) twice (the step's \
+         second buffer), radius and density 16 B, slot and parcel index 8 B: {} B.",
+        2 * motion + 16 + 8
     );
 }

@@ -22,8 +22,10 @@ use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError, 
 
 /// From this many active parcels on, a step and the sums run on all cores.
 ///
-/// Why this size: below it, handing work to the other threads costs more than it saves
-/// (measured with `cargo bench --bench cloud_cost`).
+/// Why this size: it gives every one of two threads at least two chunks of [`CHUNK`] parcels; a
+/// smaller cloud's whole step (about 30 µs for 10³ parcels with exponential Euler) is of the order of
+/// what handing work to another thread costs. Not tuned further: `cargo bench --bench cloud_cost`
+/// shows 10³ parcels on one thread and 10⁴ on two.
 pub const PARALLEL_FROM: usize = 1024;
 
 /// Parcels per parallel task and per partial sum. Fixed, so that the sums are the same for
