@@ -317,7 +317,6 @@ impl Cloud {
         times: (f64, f64),
     ) -> Result<(), (usize, SolveError)> {
         let active = self.active;
-        // Stepped into a copy, kept only when every parcel succeeded.
         // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
         // chunk reads the old motion and writes the new (one pass over memory each way), and a
         // cloud with no escapes swaps the buffers instead of copying back.
@@ -332,11 +331,12 @@ impl Cloud {
             _ => None,
         };
         type Chunk<'c> = (usize, ((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]));
+        let frozen = Frozen { fluid, forces, a_f, h };
         let step = |(k, ((new, old), particles)): Chunk| {
             let offset = k * CHUNK;
             match vector_step {
-                Some(step) => lanes_chunk(old, new, particles, fluid, forces, a_f, h, step),
-                None => scalar_chunk(old, new, particles, fluid, forces, a_f, template, h),
+                Some(step) => lanes_chunk(old, new, particles, &frozen, step),
+                None => scalar_chunk(old, new, particles, &frozen, template),
             }
             .map_err(|(j, e)| (offset + j, e))
         };
@@ -421,24 +421,35 @@ impl Cloud {
     }
 }
 
+/// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
+struct Frozen<'a> {
+    fluid: &'a Fluid,
+    forces: &'a Forces,
+    a_f: Vec3,
+    h: f64,
+}
+
+impl Frozen<'_> {
+    /// The one-particle problem of the parcel with radius and density `p`.
+    fn problem(&self, p: &[f64; 2]) -> Problem {
+        Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
+    }
+}
+
 /// Advances the parcels of one chunk, each by its own copy of `template`; returns their internal
 /// steps, or the first failing parcel (in the chunk) and its error.
-#[allow(clippy::too_many_arguments)]
 fn scalar_chunk(
     old: &[Motion],
     new: &mut [Motion],
     particles: &[[f64; 2]],
-    fluid: &Fluid,
-    forces: &Forces,
-    a_f: Vec3,
+    frozen: &Frozen,
     template: Integrator,
-    h: f64,
 ) -> Result<u64, (usize, SolveError)> {
     let mut steps = 0;
     for (j, ((m, before), p)) in new.iter_mut().zip(old).zip(particles).enumerate() {
-        let problem = Problem::new(&Particle { radius: p[0], density: p[1] }, fluid, forces, a_f);
+        let problem = frozen.problem(p);
         let mut integrator = before.integrator(template);
-        let (state, stats) = integrator.advance(&problem, &before.state(), h).map_err(|e| (j, e))?;
+        let (state, stats) = integrator.advance(&problem, &before.state(), frozen.h).map_err(|e| (j, e))?;
         *m = *before;
         m.remember(&state, &integrator);
         steps += stats.accepted;
@@ -447,16 +458,13 @@ fn scalar_chunk(
 }
 
 /// Exponential Euler at internal step `step` over one chunk, across the parcels in vector lanes
-/// ([`batch::exponential_euler`]): the same steps as [`scalar_chunk`], to 1e-14.
-#[allow(clippy::too_many_arguments)]
+/// ([`batch::exponential_euler`]): the same steps as [`scalar_chunk`], to 1e-14 of the terms
+/// each result is summed from.
 fn lanes_chunk(
     old: &[Motion],
     new: &mut [Motion],
     particles: &[[f64; 2]],
-    fluid: &Fluid,
-    forces: &Forces,
-    a_f: Vec3,
-    h: f64,
+    frozen: &Frozen,
     step: Option<f64>,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
@@ -464,7 +472,7 @@ fn lanes_chunk(
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
     for (j, (m, p)) in old.iter().zip(particles).enumerate() {
-        let problem = Problem::new(&Particle { radius: p[0], density: p[1] }, fluid, forces, a_f);
+        let problem = frozen.problem(p);
         coefficients[0][j] = problem.drag.stokes_coefficient;
         coefficients[1][j] = problem.drag.reynolds_per_speed;
         coefficients[2][j] = problem.drag.inverse_mass;
@@ -476,13 +484,13 @@ fn lanes_chunk(
     }
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
     let problem = BatchProblem {
-        law: forces.drag,
+        law: frozen.forces.drag,
         stokes_coefficient: &stokes[..n],
         reynolds_per_speed: &reynolds[..n],
         inverse_mass: &inverse_mass[..n],
         forcing: [&fx[..n], &fy[..n], &fz[..n]],
-        fluid_velocity: fluid.velocity.into(),
-        fluid_acceleration: a_f.into(),
+        fluid_velocity: frozen.fluid.velocity.into(),
+        fluid_acceleration: frozen.a_f.into(),
     };
     let [px, py, pz] = &mut position;
     let [vx, vy, vz] = &mut velocity;
@@ -490,7 +498,7 @@ fn lanes_chunk(
         position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
         velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
     };
-    let steps = batch::exponential_euler(&problem, state, h, step)?;
+    let steps = batch::exponential_euler(&problem, state, frozen.h, step)?;
     for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
         *m = Motion {
             position: [position[0][j], position[1][j], position[2][j]],
