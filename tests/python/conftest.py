@@ -26,6 +26,7 @@ import pathlib
 import re
 import shutil
 import sys
+import zipfile
 from ctypes import byref
 
 import fmpy
@@ -81,6 +82,29 @@ class LogMessage:
 
 _SINKS: dict[int, list[LogMessage]] = {}
 _ENVIRONMENTS = itertools.count(1)
+
+
+def count_fmu_calls(patcher: pytest.MonkeyPatch) -> dict[str, int]:
+    """Counts of FMU extractions, library loads, instantiations, resets and initializations, from
+    now until `patcher` undoes its patches: how the identification tests show that a fit reuses one
+    instance."""
+    counted = {"extract": 0, "load": 0, "instantiate": 0, "reset": 0, "initialize": 0}
+
+    def wrap(owner, name, key):
+        original = getattr(owner, name)
+
+        def counting(*args, **kwargs):
+            counted[key] += 1
+            return original(*args, **kwargs)
+
+        patcher.setattr(owner, name, counting)
+
+    wrap(zipfile.ZipFile, "extractall", "extract")
+    wrap(FMU2Slave, "__init__", "load")
+    wrap(FMU2Slave, "instantiate", "instantiate")
+    wrap(FMU2Slave, "reset", "reset")
+    wrap(FMU2Slave, "exitInitializationMode", "initialize")
+    return counted
 
 
 def _decode(b) -> str:

@@ -18,15 +18,13 @@ from __future__ import annotations
 
 import csv
 import pathlib
-import zipfile
 
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMU2Slave
 from scipy.stats import chi2
 
 import particle_drag_reference as ref
-from conftest import load_example
+from conftest import count_fmu_calls, load_example
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
@@ -39,23 +37,7 @@ NOISE, SEED = 1e-3, 1
 @pytest.fixture
 def counts(monkeypatch) -> dict[str, int]:
     """Counts of FMU extractions, library loads, instantiations, resets and initializations."""
-    counted = {"extract": 0, "load": 0, "instantiate": 0, "reset": 0, "initialize": 0}
-
-    def wrap(owner, name, key):
-        original = getattr(owner, name)
-
-        def counting(*args, **kwargs):
-            counted[key] += 1
-            return original(*args, **kwargs)
-
-        monkeypatch.setattr(owner, name, counting)
-
-    wrap(zipfile.ZipFile, "extractall", "extract")
-    wrap(FMU2Slave, "__init__", "load")
-    wrap(FMU2Slave, "instantiate", "instantiate")
-    wrap(FMU2Slave, "reset", "reset")
-    wrap(FMU2Slave, "exitInitializationMode", "initialize")
-    return counted
+    return count_fmu_calls(monkeypatch)
 
 
 def test_example_recovers_radius_and_density(fmu_path, tmp_path, counts):

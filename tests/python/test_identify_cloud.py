@@ -29,16 +29,14 @@ from __future__ import annotations
 
 import csv
 import pathlib
-import zipfile
 
 import matplotlib  # noqa: F401  (the example plots: a missing matplotlib fails here, never skips)
 import numpy as np
 import pytest
 import scipy  # noqa: F401
-from fmpy.fmi2 import FMU2Slave
 from scipy.stats import chi2
 
-from conftest import load_example
+from conftest import count_fmu_calls, load_example
 
 example = load_example("identify_cloud")
 TRUTH = example.TRUTH
@@ -51,33 +49,12 @@ def fmu() -> pathlib.Path:
     return example.default_fmu()
 
 
-def counting(patcher: pytest.MonkeyPatch) -> dict[str, int]:
-    """Counts of FMU extractions, library loads, instantiations, resets and initializations."""
-    counted = {"extract": 0, "load": 0, "instantiate": 0, "reset": 0, "initialize": 0}
-
-    def wrap(owner, name, key):
-        original = getattr(owner, name)
-
-        def counted_call(*args, **kwargs):
-            counted[key] += 1
-            return original(*args, **kwargs)
-
-        patcher.setattr(owner, name, counted_call)
-
-    wrap(zipfile.ZipFile, "extractall", "extract")
-    wrap(FMU2Slave, "__init__", "load")
-    wrap(FMU2Slave, "instantiate", "instantiate")
-    wrap(FMU2Slave, "reset", "reset")
-    wrap(FMU2Slave, "exitInitializationMode", "initialize")
-    return counted
-
-
 @pytest.fixture(scope="module")
 def seeded(fmu, tmp_path_factory):
     """The example's command line on the seeded case, run once: (output folder, call counts)."""
     out = tmp_path_factory.mktemp("identify_cloud")
     with pytest.MonkeyPatch.context() as patcher:
-        counts = counting(patcher)
+        counts = count_fmu_calls(patcher)
         assert example.main(["--fmu", str(fmu), "--out", str(out), "--seed", str(SEED), "--noise", str(NOISE)]) == 0
     return out, counts
 
