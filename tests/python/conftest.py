@@ -25,7 +25,9 @@ import os
 import pathlib
 import re
 import shutil
+import subprocess
 import sys
+import tomllib
 import zipfile
 from ctypes import byref
 
@@ -82,6 +84,44 @@ class LogMessage:
 
 _SINKS: dict[int, list[LogMessage]] = {}
 _ENVIRONMENTS = itertools.count(1)
+
+
+def cargo_env() -> dict:
+    """The environment for `cargo xtask`: the venv (cargo-zigbuild, ziglang) first on PATH."""
+    env = dict(os.environ)
+    venv_bin = REPO / ".venv" / "bin"
+    if venv_bin.is_dir():
+        env["PATH"] = f"{venv_bin}{os.pathsep}{env.get('PATH', '')}"
+    return env
+
+
+def xtask_scene(*files) -> subprocess.CompletedProcess:
+    """`cargo xtask scene FILE...`, its output captured."""
+    return subprocess.run(
+        ["cargo", "xtask", "scene", *map(str, files)],
+        cwd=REPO,
+        env=cargo_env(),
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
+
+
+def package_scenes(files) -> list[tuple[pathlib.Path, dict, pathlib.Path]]:
+    """The scene `files` packaged by one `cargo xtask scene` call: (file, its parsed TOML, its FMU) for
+    each, the FMU checked to be named after the scene's model. A failed build fails the test."""
+    done = xtask_scene(*files)
+    if done.returncode != 0:
+        pytest.fail(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}\n{done.stderr}", pytrace=False)
+    written = [pathlib.Path(line.removeprefix("wrote ").strip()) for line in done.stdout.splitlines()
+               if line.startswith("wrote ")]
+    assert len(written) == len(files), done.stdout
+    packaged = []
+    for file, fmu in zip(files, written, strict=True):
+        data = tomllib.loads(pathlib.Path(file).read_text())
+        assert fmu.name == f"{data['model']['name']}.fmu", (file, fmu)
+        packaged.append((pathlib.Path(file), data, fmu))
+    return packaged
 
 
 def count_fmu_calls(patcher: pytest.MonkeyPatch) -> dict[str, int]:

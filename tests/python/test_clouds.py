@@ -37,7 +37,6 @@ import os
 import pathlib
 import subprocess
 import sys
-import tomllib
 
 import numpy as np
 import pytest
@@ -47,7 +46,7 @@ from scipy.optimize import brentq
 from scipy.special import ndtr
 from scipy.stats import kstest
 
-from conftest import load_example
+from conftest import load_example, package_scenes
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SCENES = REPO / "examples" / "scenes"
@@ -192,13 +191,6 @@ class Built:
         return fmu
 
 
-def cargo_env() -> dict:
-    """The environment for `cargo xtask`: the venv (cargo-zigbuild, ziglang) first on PATH."""
-    env = dict(os.environ)
-    env["PATH"] = f"{REPO / '.venv' / 'bin'}{os.pathsep}{env.get('PATH', '')}"
-    return env
-
-
 @pytest.fixture(scope="session")
 def clouds(tmp_path_factory) -> dict[str, Built]:
     """Every scene of this file, built by one `cargo xtask scene` call."""
@@ -208,19 +200,9 @@ def clouds(tmp_path_factory) -> dict[str, Built]:
         path = directory / f"{name}.toml"
         path.write_text(text)
         files.append(path)
-    done = subprocess.run(["cargo", "xtask", "scene", *map(str, files)], cwd=REPO, env=cargo_env(),
-                          capture_output=True, text=True, timeout=1800)
-    if done.returncode != 0:
-        pytest.fail(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}\n{done.stderr}", pytrace=False)
-    written = [pathlib.Path(line.removeprefix("wrote ").strip()) for line in done.stdout.splitlines()
-               if line.startswith("wrote ")]
-    assert len(written) == len(files), done.stdout
-
     built = {}
-    for file, fmu in zip(files, written, strict=True):
-        scene = tomllib.loads(file.read_text())
+    for _, scene, fmu in package_scenes(files):
         name = scene["model"]["name"]
-        assert fmu.name == f"{name}.fmu", (file, fmu)
         built[name] = Built(name, scene, fmu, tmp_path_factory.mktemp(name))
     return built
 

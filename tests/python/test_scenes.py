@@ -41,7 +41,6 @@ import os
 import pathlib
 import re
 import shutil
-import subprocess
 import tomllib
 
 import numpy as np
@@ -49,7 +48,7 @@ import pytest
 from fmpy import extract, read_model_description
 
 import particle_drag_reference as ref
-from conftest import LoggedSlave
+from conftest import LoggedSlave, package_scenes, xtask_scene
 
 EffectScene = ref.effects.EffectScene
 
@@ -203,29 +202,9 @@ class BuiltScene:
     reference: EffectScene
 
 
-def cargo_env() -> dict:
-    """The environment for `cargo xtask`: the venv (cargo-zigbuild, ziglang) first on PATH."""
-    env = dict(os.environ)
-    venv_bin = REPO / ".venv" / "bin"
-    if venv_bin.is_dir():
-        env["PATH"] = f"{venv_bin}{os.pathsep}{env.get('PATH', '')}"
-    return env
-
-
 def fmu_dir() -> pathlib.Path:
     """Where `cargo xtask scene` writes the FMUs: <target dir>/fmu."""
     return pathlib.Path(os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))) / "fmu"
-
-
-def xtask_scene(*files) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        ["cargo", "xtask", "scene", *map(str, files)],
-        cwd=REPO,
-        env=cargo_env(),
-        capture_output=True,
-        text=True,
-        timeout=1200,
-    )
 
 
 @pytest.fixture(scope="session")
@@ -237,17 +216,9 @@ def scenes(tmp_path_factory) -> dict[str, BuiltScene]:
         path = directory / f"{name}.toml"
         path.write_text(scene_text(name, tables))
         files.append(path)
-    done = xtask_scene(*files)
-    if done.returncode != 0:
-        pytest.fail(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}\n{done.stderr}", pytrace=False)
-    written = [pathlib.Path(line.removeprefix("wrote ").strip()) for line in done.stdout.splitlines()
-               if line.startswith("wrote ")]
-    assert len(written) == len(files), done.stdout
     built = {}
-    for file, fmu in zip(files, written, strict=True):
-        data = tomllib.loads(file.read_text())
+    for file, data, fmu in package_scenes(files):
         name = data["model"]["name"]
-        assert fmu.name == f"{name}.fmu", (file, fmu)
         unzipdir = extract(str(fmu), unzipdir=str(tmp_path_factory.mktemp(name)))
         md = read_model_description(unzipdir)
         assert md.coSimulation.modelIdentifier == name
