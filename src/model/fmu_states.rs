@@ -122,6 +122,8 @@ impl Instance {
         self.solver.set_next_step(s.solver_next_step);
         self.solver.set_carried_acceleration(s.solver_carried_acceleration.map(Vec3::from));
         self.cloud.clone_from(&s.cloud);
+        // The restored motion is the state's, whatever start values it was loaded from.
+        self.loaded_from = None;
         Ok(Status::Ok)
     }
 

@@ -65,6 +65,9 @@ pub struct Instance {
     pub(super) motion: State,
     /// The parcels (cloud scenes).
     pub(super) cloud: Option<Cloud>,
+    /// The start values the motion (or the cloud) was last loaded from, so that reading outputs
+    /// in initialization mode draws a cloud again only when a start value changed.
+    pub(super) loaded_from: Option<Vec<f64>>,
     /// Internal steps accepted in the last fmi2DoStep.
     pub(super) steps: u64,
     pub(super) start_time: f64,
@@ -143,6 +146,7 @@ impl Instance {
             state: States::INSTANTIATED,
             motion: State { position: Vec3::zeros(), velocity: Vec3::zeros() },
             cloud: None,
+            loaded_from: None,
             steps: 0,
             start_time: 0.0,
             time: 0.0,
@@ -420,7 +424,7 @@ impl Instance {
 
     /// Reads `vrs` of type `base` into `out` through `convert`.
     fn get<T>(&mut self, vrs: &[u32], out: &mut [T], base: BaseType, convert: impl Fn(f64) -> T) -> CallResult {
-        if self.state == States::INITIALIZATION_MODE {
+        if self.state == States::INITIALIZATION_MODE && self.loaded_from.as_ref() != Some(&self.values) {
             // Outputs are "calculated" from the start values as they are now.
             self.load_initial_state()?;
         }
@@ -590,14 +594,16 @@ impl Instance {
     /// Puts the particle at its initial position and velocity.
     fn load_initial_state(&mut self) -> CallResult<()> {
         self.steps = 0;
+        self.loaded_from = None;
         if self.layout.cloud.is_some() {
             self.cloud = Some(self.draw_cloud()?);
-            return Ok(());
+        } else {
+            self.motion = State {
+                position: self.vector(Quantity::InitialPosition).expect("a one-particle scene has an initial position"),
+                velocity: self.vector(Quantity::InitialVelocity).expect("a one-particle scene has an initial velocity"),
+            };
         }
-        self.motion = State {
-            position: self.vector(Quantity::InitialPosition).expect("a one-particle scene has an initial position"),
-            velocity: self.vector(Quantity::InitialVelocity).expect("a one-particle scene has an initial velocity"),
-        };
+        self.loaded_from = Some(self.values.clone());
         Ok(())
     }
 
