@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SmallCloud" guid="{7e53ef81-fd7e-7a32-e2dc-ba866645e7dc}" description="50 glass-bead parcels, radius uniform 20-80 um, falling in still air" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SmallCloud" guid="{db0c8ec1-8d06-5154-9dbb-fa3c1cdb6bd7}" description="50 glass-bead parcels, radius uniform 20-80 um, falling in still air" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SmallCloud" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -110,1852 +110,1854 @@
     <ScalarVariable name="solver.step" valueReference="17" description="Internal step of the fixed-step methods; 0 = one step per communication step, sub-stepped to stay stable (ignored by the error-controlled methods)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.count" valueReference="18" description="Parcels in the cloud (those not escaped)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="cloud.threads" valueReference="18" description="Threads of this instance for the cloud&apos;s step and sums, from 1024 parcels on (0 = RAYON_NUM_THREADS if set, else one per core; 1 = the calling thread only); no output depends on it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1024" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cloud.count" valueReference="19" description="Parcels in the cloud (those not escaped)" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mass" valueReference="19" description="Mass of the real particles in the cloud: parcel_size times the parcels&apos; mass" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mass" valueReference="20" description="Mass of the real particles in the cloud: parcel_size times the parcels&apos; mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_position.x" valueReference="20" description="Mass-weighted mean position of the cloud, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_position.x" valueReference="21" description="Mass-weighted mean position of the cloud, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_position.y" valueReference="21" description="Mass-weighted mean position of the cloud, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_position.y" valueReference="22" description="Mass-weighted mean position of the cloud, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_position.z" valueReference="22" description="Mass-weighted mean position of the cloud, z component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_position.z" valueReference="23" description="Mass-weighted mean position of the cloud, z component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_velocity.x" valueReference="23" description="Mass-weighted mean velocity of the cloud, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_velocity.x" valueReference="24" description="Mass-weighted mean velocity of the cloud, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_velocity.y" valueReference="24" description="Mass-weighted mean velocity of the cloud, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_velocity.y" valueReference="25" description="Mass-weighted mean velocity of the cloud, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.mean_velocity.z" valueReference="25" description="Mass-weighted mean velocity of the cloud, z component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.mean_velocity.z" valueReference="26" description="Mass-weighted mean velocity of the cloud, z component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.max_reynolds" valueReference="26" description="Largest particle Reynolds number in the cloud" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.max_reynolds" valueReference="27" description="Largest particle Reynolds number in the cloud" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.force_on_fluid.x" valueReference="27" description="Force of the cloud on the fluid, x component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.force_on_fluid.x" valueReference="28" description="Force of the cloud on the fluid, x component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.force_on_fluid.y" valueReference="28" description="Force of the cloud on the fluid, y component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.force_on_fluid.y" valueReference="29" description="Force of the cloud on the fluid, y component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.force_on_fluid.z" valueReference="29" description="Force of the cloud on the fluid, z component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.force_on_fluid.z" valueReference="30" description="Force of the cloud on the fluid, z component: minus the sum over parcels of parcel_size times the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cloud.force_coefficient" valueReference="30" description="Sum over parcels of parcel_size*k*(1 + alpha): a change du of the fluid velocity along the slip changes cloud.force_on_fluid by -force_coefficient*du (for a semi-implicit coupling)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cloud.force_coefficient" valueReference="31" description="Sum over parcels of parcel_size*k*(1 + alpha): a change du of the fluid velocity along the slip changes cloud.force_on_fluid by -force_coefficient*du (for a semi-implicit coupling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.steps" valueReference="31" description="Internal integrator steps accepted in the last fmi2DoStep, summed over the parcels" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="solver.steps" valueReference="32" description="Internal integrator steps accepted in the last fmi2DoStep, summed over the parcels" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].radius" valueReference="32" description="Radius of parcel 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[1].radius" valueReference="33" description="Radius of parcel 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].radius" valueReference="33" description="Radius of parcel 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[2].radius" valueReference="34" description="Radius of parcel 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].radius" valueReference="34" description="Radius of parcel 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[3].radius" valueReference="35" description="Radius of parcel 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].radius" valueReference="35" description="Radius of parcel 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[4].radius" valueReference="36" description="Radius of parcel 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].radius" valueReference="36" description="Radius of parcel 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[5].radius" valueReference="37" description="Radius of parcel 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].radius" valueReference="37" description="Radius of parcel 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[6].radius" valueReference="38" description="Radius of parcel 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].radius" valueReference="38" description="Radius of parcel 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[7].radius" valueReference="39" description="Radius of parcel 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].radius" valueReference="39" description="Radius of parcel 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[8].radius" valueReference="40" description="Radius of parcel 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].radius" valueReference="40" description="Radius of parcel 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[9].radius" valueReference="41" description="Radius of parcel 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].radius" valueReference="41" description="Radius of parcel 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[10].radius" valueReference="42" description="Radius of parcel 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].radius" valueReference="42" description="Radius of parcel 11" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[11].radius" valueReference="43" description="Radius of parcel 11" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].radius" valueReference="43" description="Radius of parcel 12" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[12].radius" valueReference="44" description="Radius of parcel 12" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].radius" valueReference="44" description="Radius of parcel 13" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[13].radius" valueReference="45" description="Radius of parcel 13" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].radius" valueReference="45" description="Radius of parcel 14" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[14].radius" valueReference="46" description="Radius of parcel 14" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].radius" valueReference="46" description="Radius of parcel 15" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[15].radius" valueReference="47" description="Radius of parcel 15" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].radius" valueReference="47" description="Radius of parcel 16" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[16].radius" valueReference="48" description="Radius of parcel 16" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].radius" valueReference="48" description="Radius of parcel 17" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[17].radius" valueReference="49" description="Radius of parcel 17" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].radius" valueReference="49" description="Radius of parcel 18" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[18].radius" valueReference="50" description="Radius of parcel 18" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].radius" valueReference="50" description="Radius of parcel 19" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[19].radius" valueReference="51" description="Radius of parcel 19" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].radius" valueReference="51" description="Radius of parcel 20" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[20].radius" valueReference="52" description="Radius of parcel 20" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].radius" valueReference="52" description="Radius of parcel 21" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[21].radius" valueReference="53" description="Radius of parcel 21" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].radius" valueReference="53" description="Radius of parcel 22" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[22].radius" valueReference="54" description="Radius of parcel 22" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].radius" valueReference="54" description="Radius of parcel 23" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[23].radius" valueReference="55" description="Radius of parcel 23" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].radius" valueReference="55" description="Radius of parcel 24" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[24].radius" valueReference="56" description="Radius of parcel 24" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].radius" valueReference="56" description="Radius of parcel 25" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[25].radius" valueReference="57" description="Radius of parcel 25" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].radius" valueReference="57" description="Radius of parcel 26" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[26].radius" valueReference="58" description="Radius of parcel 26" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].radius" valueReference="58" description="Radius of parcel 27" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[27].radius" valueReference="59" description="Radius of parcel 27" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].radius" valueReference="59" description="Radius of parcel 28" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[28].radius" valueReference="60" description="Radius of parcel 28" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].radius" valueReference="60" description="Radius of parcel 29" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[29].radius" valueReference="61" description="Radius of parcel 29" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].radius" valueReference="61" description="Radius of parcel 30" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[30].radius" valueReference="62" description="Radius of parcel 30" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].radius" valueReference="62" description="Radius of parcel 31" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[31].radius" valueReference="63" description="Radius of parcel 31" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].radius" valueReference="63" description="Radius of parcel 32" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[32].radius" valueReference="64" description="Radius of parcel 32" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].radius" valueReference="64" description="Radius of parcel 33" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[33].radius" valueReference="65" description="Radius of parcel 33" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].radius" valueReference="65" description="Radius of parcel 34" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[34].radius" valueReference="66" description="Radius of parcel 34" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].radius" valueReference="66" description="Radius of parcel 35" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[35].radius" valueReference="67" description="Radius of parcel 35" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].radius" valueReference="67" description="Radius of parcel 36" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[36].radius" valueReference="68" description="Radius of parcel 36" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].radius" valueReference="68" description="Radius of parcel 37" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[37].radius" valueReference="69" description="Radius of parcel 37" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].radius" valueReference="69" description="Radius of parcel 38" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[38].radius" valueReference="70" description="Radius of parcel 38" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].radius" valueReference="70" description="Radius of parcel 39" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[39].radius" valueReference="71" description="Radius of parcel 39" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].radius" valueReference="71" description="Radius of parcel 40" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[40].radius" valueReference="72" description="Radius of parcel 40" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].radius" valueReference="72" description="Radius of parcel 41" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[41].radius" valueReference="73" description="Radius of parcel 41" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].radius" valueReference="73" description="Radius of parcel 42" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[42].radius" valueReference="74" description="Radius of parcel 42" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].radius" valueReference="74" description="Radius of parcel 43" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[43].radius" valueReference="75" description="Radius of parcel 43" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].radius" valueReference="75" description="Radius of parcel 44" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[44].radius" valueReference="76" description="Radius of parcel 44" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].radius" valueReference="76" description="Radius of parcel 45" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[45].radius" valueReference="77" description="Radius of parcel 45" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].radius" valueReference="77" description="Radius of parcel 46" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[46].radius" valueReference="78" description="Radius of parcel 46" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].radius" valueReference="78" description="Radius of parcel 47" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[47].radius" valueReference="79" description="Radius of parcel 47" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].radius" valueReference="79" description="Radius of parcel 48" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[48].radius" valueReference="80" description="Radius of parcel 48" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].radius" valueReference="80" description="Radius of parcel 49" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[49].radius" valueReference="81" description="Radius of parcel 49" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].radius" valueReference="81" description="Radius of parcel 50" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[50].radius" valueReference="82" description="Radius of parcel 50" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].density" valueReference="82" description="Material density of parcel 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[1].density" valueReference="83" description="Material density of parcel 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].density" valueReference="83" description="Material density of parcel 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[2].density" valueReference="84" description="Material density of parcel 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].density" valueReference="84" description="Material density of parcel 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[3].density" valueReference="85" description="Material density of parcel 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].density" valueReference="85" description="Material density of parcel 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[4].density" valueReference="86" description="Material density of parcel 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].density" valueReference="86" description="Material density of parcel 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[5].density" valueReference="87" description="Material density of parcel 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].density" valueReference="87" description="Material density of parcel 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[6].density" valueReference="88" description="Material density of parcel 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].density" valueReference="88" description="Material density of parcel 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[7].density" valueReference="89" description="Material density of parcel 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].density" valueReference="89" description="Material density of parcel 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[8].density" valueReference="90" description="Material density of parcel 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].density" valueReference="90" description="Material density of parcel 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[9].density" valueReference="91" description="Material density of parcel 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].density" valueReference="91" description="Material density of parcel 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[10].density" valueReference="92" description="Material density of parcel 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].density" valueReference="92" description="Material density of parcel 11" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[11].density" valueReference="93" description="Material density of parcel 11" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].density" valueReference="93" description="Material density of parcel 12" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[12].density" valueReference="94" description="Material density of parcel 12" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].density" valueReference="94" description="Material density of parcel 13" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[13].density" valueReference="95" description="Material density of parcel 13" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].density" valueReference="95" description="Material density of parcel 14" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[14].density" valueReference="96" description="Material density of parcel 14" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].density" valueReference="96" description="Material density of parcel 15" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[15].density" valueReference="97" description="Material density of parcel 15" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].density" valueReference="97" description="Material density of parcel 16" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[16].density" valueReference="98" description="Material density of parcel 16" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].density" valueReference="98" description="Material density of parcel 17" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[17].density" valueReference="99" description="Material density of parcel 17" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].density" valueReference="99" description="Material density of parcel 18" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[18].density" valueReference="100" description="Material density of parcel 18" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].density" valueReference="100" description="Material density of parcel 19" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[19].density" valueReference="101" description="Material density of parcel 19" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].density" valueReference="101" description="Material density of parcel 20" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[20].density" valueReference="102" description="Material density of parcel 20" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].density" valueReference="102" description="Material density of parcel 21" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[21].density" valueReference="103" description="Material density of parcel 21" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].density" valueReference="103" description="Material density of parcel 22" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[22].density" valueReference="104" description="Material density of parcel 22" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].density" valueReference="104" description="Material density of parcel 23" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[23].density" valueReference="105" description="Material density of parcel 23" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].density" valueReference="105" description="Material density of parcel 24" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[24].density" valueReference="106" description="Material density of parcel 24" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].density" valueReference="106" description="Material density of parcel 25" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[25].density" valueReference="107" description="Material density of parcel 25" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].density" valueReference="107" description="Material density of parcel 26" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[26].density" valueReference="108" description="Material density of parcel 26" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].density" valueReference="108" description="Material density of parcel 27" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[27].density" valueReference="109" description="Material density of parcel 27" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].density" valueReference="109" description="Material density of parcel 28" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[28].density" valueReference="110" description="Material density of parcel 28" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].density" valueReference="110" description="Material density of parcel 29" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[29].density" valueReference="111" description="Material density of parcel 29" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].density" valueReference="111" description="Material density of parcel 30" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[30].density" valueReference="112" description="Material density of parcel 30" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].density" valueReference="112" description="Material density of parcel 31" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[31].density" valueReference="113" description="Material density of parcel 31" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].density" valueReference="113" description="Material density of parcel 32" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[32].density" valueReference="114" description="Material density of parcel 32" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].density" valueReference="114" description="Material density of parcel 33" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[33].density" valueReference="115" description="Material density of parcel 33" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].density" valueReference="115" description="Material density of parcel 34" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[34].density" valueReference="116" description="Material density of parcel 34" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].density" valueReference="116" description="Material density of parcel 35" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[35].density" valueReference="117" description="Material density of parcel 35" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].density" valueReference="117" description="Material density of parcel 36" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[36].density" valueReference="118" description="Material density of parcel 36" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].density" valueReference="118" description="Material density of parcel 37" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[37].density" valueReference="119" description="Material density of parcel 37" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].density" valueReference="119" description="Material density of parcel 38" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[38].density" valueReference="120" description="Material density of parcel 38" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].density" valueReference="120" description="Material density of parcel 39" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[39].density" valueReference="121" description="Material density of parcel 39" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].density" valueReference="121" description="Material density of parcel 40" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[40].density" valueReference="122" description="Material density of parcel 40" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].density" valueReference="122" description="Material density of parcel 41" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[41].density" valueReference="123" description="Material density of parcel 41" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].density" valueReference="123" description="Material density of parcel 42" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[42].density" valueReference="124" description="Material density of parcel 42" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].density" valueReference="124" description="Material density of parcel 43" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[43].density" valueReference="125" description="Material density of parcel 43" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].density" valueReference="125" description="Material density of parcel 44" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[44].density" valueReference="126" description="Material density of parcel 44" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].density" valueReference="126" description="Material density of parcel 45" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[45].density" valueReference="127" description="Material density of parcel 45" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].density" valueReference="127" description="Material density of parcel 46" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[46].density" valueReference="128" description="Material density of parcel 46" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].density" valueReference="128" description="Material density of parcel 47" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[47].density" valueReference="129" description="Material density of parcel 47" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].density" valueReference="129" description="Material density of parcel 48" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[48].density" valueReference="130" description="Material density of parcel 48" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].density" valueReference="130" description="Material density of parcel 49" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[49].density" valueReference="131" description="Material density of parcel 49" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].density" valueReference="131" description="Material density of parcel 50" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="particle[50].density" valueReference="132" description="Material density of parcel 50" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].position.x" valueReference="132" description="Position of parcel 1, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].position.x" valueReference="133" description="Position of parcel 1, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].position.y" valueReference="133" description="Position of parcel 1, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].position.y" valueReference="134" description="Position of parcel 1, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].position.z" valueReference="134" description="Position of parcel 1, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].position.z" valueReference="135" description="Position of parcel 1, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].position.x" valueReference="135" description="Position of parcel 2, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].position.x" valueReference="136" description="Position of parcel 2, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].position.y" valueReference="136" description="Position of parcel 2, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].position.y" valueReference="137" description="Position of parcel 2, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].position.z" valueReference="137" description="Position of parcel 2, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].position.z" valueReference="138" description="Position of parcel 2, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].position.x" valueReference="138" description="Position of parcel 3, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].position.x" valueReference="139" description="Position of parcel 3, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].position.y" valueReference="139" description="Position of parcel 3, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].position.y" valueReference="140" description="Position of parcel 3, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].position.z" valueReference="140" description="Position of parcel 3, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].position.z" valueReference="141" description="Position of parcel 3, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].position.x" valueReference="141" description="Position of parcel 4, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].position.x" valueReference="142" description="Position of parcel 4, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].position.y" valueReference="142" description="Position of parcel 4, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].position.y" valueReference="143" description="Position of parcel 4, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].position.z" valueReference="143" description="Position of parcel 4, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].position.z" valueReference="144" description="Position of parcel 4, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].position.x" valueReference="144" description="Position of parcel 5, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].position.x" valueReference="145" description="Position of parcel 5, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].position.y" valueReference="145" description="Position of parcel 5, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].position.y" valueReference="146" description="Position of parcel 5, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].position.z" valueReference="146" description="Position of parcel 5, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].position.z" valueReference="147" description="Position of parcel 5, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].position.x" valueReference="147" description="Position of parcel 6, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].position.x" valueReference="148" description="Position of parcel 6, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].position.y" valueReference="148" description="Position of parcel 6, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].position.y" valueReference="149" description="Position of parcel 6, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].position.z" valueReference="149" description="Position of parcel 6, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].position.z" valueReference="150" description="Position of parcel 6, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].position.x" valueReference="150" description="Position of parcel 7, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].position.x" valueReference="151" description="Position of parcel 7, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].position.y" valueReference="151" description="Position of parcel 7, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].position.y" valueReference="152" description="Position of parcel 7, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].position.z" valueReference="152" description="Position of parcel 7, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].position.z" valueReference="153" description="Position of parcel 7, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].position.x" valueReference="153" description="Position of parcel 8, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].position.x" valueReference="154" description="Position of parcel 8, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].position.y" valueReference="154" description="Position of parcel 8, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].position.y" valueReference="155" description="Position of parcel 8, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].position.z" valueReference="155" description="Position of parcel 8, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].position.z" valueReference="156" description="Position of parcel 8, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].position.x" valueReference="156" description="Position of parcel 9, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].position.x" valueReference="157" description="Position of parcel 9, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].position.y" valueReference="157" description="Position of parcel 9, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].position.y" valueReference="158" description="Position of parcel 9, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].position.z" valueReference="158" description="Position of parcel 9, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].position.z" valueReference="159" description="Position of parcel 9, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].position.x" valueReference="159" description="Position of parcel 10, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].position.x" valueReference="160" description="Position of parcel 10, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].position.y" valueReference="160" description="Position of parcel 10, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].position.y" valueReference="161" description="Position of parcel 10, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].position.z" valueReference="161" description="Position of parcel 10, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].position.z" valueReference="162" description="Position of parcel 10, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].position.x" valueReference="162" description="Position of parcel 11, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].position.x" valueReference="163" description="Position of parcel 11, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].position.y" valueReference="163" description="Position of parcel 11, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].position.y" valueReference="164" description="Position of parcel 11, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].position.z" valueReference="164" description="Position of parcel 11, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].position.z" valueReference="165" description="Position of parcel 11, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].position.x" valueReference="165" description="Position of parcel 12, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].position.x" valueReference="166" description="Position of parcel 12, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].position.y" valueReference="166" description="Position of parcel 12, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].position.y" valueReference="167" description="Position of parcel 12, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].position.z" valueReference="167" description="Position of parcel 12, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].position.z" valueReference="168" description="Position of parcel 12, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].position.x" valueReference="168" description="Position of parcel 13, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].position.x" valueReference="169" description="Position of parcel 13, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].position.y" valueReference="169" description="Position of parcel 13, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].position.y" valueReference="170" description="Position of parcel 13, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].position.z" valueReference="170" description="Position of parcel 13, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].position.z" valueReference="171" description="Position of parcel 13, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].position.x" valueReference="171" description="Position of parcel 14, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].position.x" valueReference="172" description="Position of parcel 14, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].position.y" valueReference="172" description="Position of parcel 14, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].position.y" valueReference="173" description="Position of parcel 14, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].position.z" valueReference="173" description="Position of parcel 14, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].position.z" valueReference="174" description="Position of parcel 14, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].position.x" valueReference="174" description="Position of parcel 15, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].position.x" valueReference="175" description="Position of parcel 15, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].position.y" valueReference="175" description="Position of parcel 15, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].position.y" valueReference="176" description="Position of parcel 15, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].position.z" valueReference="176" description="Position of parcel 15, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].position.z" valueReference="177" description="Position of parcel 15, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].position.x" valueReference="177" description="Position of parcel 16, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].position.x" valueReference="178" description="Position of parcel 16, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].position.y" valueReference="178" description="Position of parcel 16, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].position.y" valueReference="179" description="Position of parcel 16, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].position.z" valueReference="179" description="Position of parcel 16, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].position.z" valueReference="180" description="Position of parcel 16, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].position.x" valueReference="180" description="Position of parcel 17, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].position.x" valueReference="181" description="Position of parcel 17, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].position.y" valueReference="181" description="Position of parcel 17, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].position.y" valueReference="182" description="Position of parcel 17, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].position.z" valueReference="182" description="Position of parcel 17, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].position.z" valueReference="183" description="Position of parcel 17, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].position.x" valueReference="183" description="Position of parcel 18, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].position.x" valueReference="184" description="Position of parcel 18, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].position.y" valueReference="184" description="Position of parcel 18, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].position.y" valueReference="185" description="Position of parcel 18, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].position.z" valueReference="185" description="Position of parcel 18, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].position.z" valueReference="186" description="Position of parcel 18, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].position.x" valueReference="186" description="Position of parcel 19, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].position.x" valueReference="187" description="Position of parcel 19, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].position.y" valueReference="187" description="Position of parcel 19, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].position.y" valueReference="188" description="Position of parcel 19, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].position.z" valueReference="188" description="Position of parcel 19, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].position.z" valueReference="189" description="Position of parcel 19, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].position.x" valueReference="189" description="Position of parcel 20, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].position.x" valueReference="190" description="Position of parcel 20, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].position.y" valueReference="190" description="Position of parcel 20, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].position.y" valueReference="191" description="Position of parcel 20, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].position.z" valueReference="191" description="Position of parcel 20, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].position.z" valueReference="192" description="Position of parcel 20, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].position.x" valueReference="192" description="Position of parcel 21, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].position.x" valueReference="193" description="Position of parcel 21, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].position.y" valueReference="193" description="Position of parcel 21, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].position.y" valueReference="194" description="Position of parcel 21, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].position.z" valueReference="194" description="Position of parcel 21, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].position.z" valueReference="195" description="Position of parcel 21, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].position.x" valueReference="195" description="Position of parcel 22, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].position.x" valueReference="196" description="Position of parcel 22, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].position.y" valueReference="196" description="Position of parcel 22, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].position.y" valueReference="197" description="Position of parcel 22, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].position.z" valueReference="197" description="Position of parcel 22, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].position.z" valueReference="198" description="Position of parcel 22, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].position.x" valueReference="198" description="Position of parcel 23, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].position.x" valueReference="199" description="Position of parcel 23, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].position.y" valueReference="199" description="Position of parcel 23, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].position.y" valueReference="200" description="Position of parcel 23, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].position.z" valueReference="200" description="Position of parcel 23, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].position.z" valueReference="201" description="Position of parcel 23, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].position.x" valueReference="201" description="Position of parcel 24, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].position.x" valueReference="202" description="Position of parcel 24, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].position.y" valueReference="202" description="Position of parcel 24, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].position.y" valueReference="203" description="Position of parcel 24, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].position.z" valueReference="203" description="Position of parcel 24, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].position.z" valueReference="204" description="Position of parcel 24, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].position.x" valueReference="204" description="Position of parcel 25, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].position.x" valueReference="205" description="Position of parcel 25, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].position.y" valueReference="205" description="Position of parcel 25, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].position.y" valueReference="206" description="Position of parcel 25, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].position.z" valueReference="206" description="Position of parcel 25, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].position.z" valueReference="207" description="Position of parcel 25, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].position.x" valueReference="207" description="Position of parcel 26, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].position.x" valueReference="208" description="Position of parcel 26, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].position.y" valueReference="208" description="Position of parcel 26, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].position.y" valueReference="209" description="Position of parcel 26, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].position.z" valueReference="209" description="Position of parcel 26, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].position.z" valueReference="210" description="Position of parcel 26, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].position.x" valueReference="210" description="Position of parcel 27, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].position.x" valueReference="211" description="Position of parcel 27, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].position.y" valueReference="211" description="Position of parcel 27, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].position.y" valueReference="212" description="Position of parcel 27, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].position.z" valueReference="212" description="Position of parcel 27, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].position.z" valueReference="213" description="Position of parcel 27, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].position.x" valueReference="213" description="Position of parcel 28, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].position.x" valueReference="214" description="Position of parcel 28, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].position.y" valueReference="214" description="Position of parcel 28, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].position.y" valueReference="215" description="Position of parcel 28, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].position.z" valueReference="215" description="Position of parcel 28, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].position.z" valueReference="216" description="Position of parcel 28, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].position.x" valueReference="216" description="Position of parcel 29, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].position.x" valueReference="217" description="Position of parcel 29, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].position.y" valueReference="217" description="Position of parcel 29, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].position.y" valueReference="218" description="Position of parcel 29, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].position.z" valueReference="218" description="Position of parcel 29, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].position.z" valueReference="219" description="Position of parcel 29, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].position.x" valueReference="219" description="Position of parcel 30, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].position.x" valueReference="220" description="Position of parcel 30, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].position.y" valueReference="220" description="Position of parcel 30, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].position.y" valueReference="221" description="Position of parcel 30, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].position.z" valueReference="221" description="Position of parcel 30, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].position.z" valueReference="222" description="Position of parcel 30, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].position.x" valueReference="222" description="Position of parcel 31, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].position.x" valueReference="223" description="Position of parcel 31, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].position.y" valueReference="223" description="Position of parcel 31, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].position.y" valueReference="224" description="Position of parcel 31, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].position.z" valueReference="224" description="Position of parcel 31, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].position.z" valueReference="225" description="Position of parcel 31, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].position.x" valueReference="225" description="Position of parcel 32, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].position.x" valueReference="226" description="Position of parcel 32, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].position.y" valueReference="226" description="Position of parcel 32, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].position.y" valueReference="227" description="Position of parcel 32, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].position.z" valueReference="227" description="Position of parcel 32, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].position.z" valueReference="228" description="Position of parcel 32, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].position.x" valueReference="228" description="Position of parcel 33, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].position.x" valueReference="229" description="Position of parcel 33, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].position.y" valueReference="229" description="Position of parcel 33, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].position.y" valueReference="230" description="Position of parcel 33, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].position.z" valueReference="230" description="Position of parcel 33, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].position.z" valueReference="231" description="Position of parcel 33, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].position.x" valueReference="231" description="Position of parcel 34, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].position.x" valueReference="232" description="Position of parcel 34, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].position.y" valueReference="232" description="Position of parcel 34, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].position.y" valueReference="233" description="Position of parcel 34, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].position.z" valueReference="233" description="Position of parcel 34, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].position.z" valueReference="234" description="Position of parcel 34, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].position.x" valueReference="234" description="Position of parcel 35, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].position.x" valueReference="235" description="Position of parcel 35, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].position.y" valueReference="235" description="Position of parcel 35, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].position.y" valueReference="236" description="Position of parcel 35, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].position.z" valueReference="236" description="Position of parcel 35, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].position.z" valueReference="237" description="Position of parcel 35, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].position.x" valueReference="237" description="Position of parcel 36, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].position.x" valueReference="238" description="Position of parcel 36, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].position.y" valueReference="238" description="Position of parcel 36, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].position.y" valueReference="239" description="Position of parcel 36, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].position.z" valueReference="239" description="Position of parcel 36, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].position.z" valueReference="240" description="Position of parcel 36, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].position.x" valueReference="240" description="Position of parcel 37, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].position.x" valueReference="241" description="Position of parcel 37, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].position.y" valueReference="241" description="Position of parcel 37, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].position.y" valueReference="242" description="Position of parcel 37, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].position.z" valueReference="242" description="Position of parcel 37, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].position.z" valueReference="243" description="Position of parcel 37, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].position.x" valueReference="243" description="Position of parcel 38, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].position.x" valueReference="244" description="Position of parcel 38, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].position.y" valueReference="244" description="Position of parcel 38, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].position.y" valueReference="245" description="Position of parcel 38, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].position.z" valueReference="245" description="Position of parcel 38, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].position.z" valueReference="246" description="Position of parcel 38, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].position.x" valueReference="246" description="Position of parcel 39, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].position.x" valueReference="247" description="Position of parcel 39, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].position.y" valueReference="247" description="Position of parcel 39, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].position.y" valueReference="248" description="Position of parcel 39, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].position.z" valueReference="248" description="Position of parcel 39, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].position.z" valueReference="249" description="Position of parcel 39, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].position.x" valueReference="249" description="Position of parcel 40, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].position.x" valueReference="250" description="Position of parcel 40, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].position.y" valueReference="250" description="Position of parcel 40, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].position.y" valueReference="251" description="Position of parcel 40, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].position.z" valueReference="251" description="Position of parcel 40, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].position.z" valueReference="252" description="Position of parcel 40, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].position.x" valueReference="252" description="Position of parcel 41, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].position.x" valueReference="253" description="Position of parcel 41, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].position.y" valueReference="253" description="Position of parcel 41, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].position.y" valueReference="254" description="Position of parcel 41, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].position.z" valueReference="254" description="Position of parcel 41, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].position.z" valueReference="255" description="Position of parcel 41, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].position.x" valueReference="255" description="Position of parcel 42, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].position.x" valueReference="256" description="Position of parcel 42, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].position.y" valueReference="256" description="Position of parcel 42, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].position.y" valueReference="257" description="Position of parcel 42, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].position.z" valueReference="257" description="Position of parcel 42, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].position.z" valueReference="258" description="Position of parcel 42, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].position.x" valueReference="258" description="Position of parcel 43, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].position.x" valueReference="259" description="Position of parcel 43, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].position.y" valueReference="259" description="Position of parcel 43, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].position.y" valueReference="260" description="Position of parcel 43, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].position.z" valueReference="260" description="Position of parcel 43, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].position.z" valueReference="261" description="Position of parcel 43, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].position.x" valueReference="261" description="Position of parcel 44, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].position.x" valueReference="262" description="Position of parcel 44, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].position.y" valueReference="262" description="Position of parcel 44, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].position.y" valueReference="263" description="Position of parcel 44, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].position.z" valueReference="263" description="Position of parcel 44, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].position.z" valueReference="264" description="Position of parcel 44, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].position.x" valueReference="264" description="Position of parcel 45, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].position.x" valueReference="265" description="Position of parcel 45, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].position.y" valueReference="265" description="Position of parcel 45, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].position.y" valueReference="266" description="Position of parcel 45, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].position.z" valueReference="266" description="Position of parcel 45, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].position.z" valueReference="267" description="Position of parcel 45, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].position.x" valueReference="267" description="Position of parcel 46, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].position.x" valueReference="268" description="Position of parcel 46, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].position.y" valueReference="268" description="Position of parcel 46, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].position.y" valueReference="269" description="Position of parcel 46, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].position.z" valueReference="269" description="Position of parcel 46, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].position.z" valueReference="270" description="Position of parcel 46, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].position.x" valueReference="270" description="Position of parcel 47, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].position.x" valueReference="271" description="Position of parcel 47, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].position.y" valueReference="271" description="Position of parcel 47, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].position.y" valueReference="272" description="Position of parcel 47, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].position.z" valueReference="272" description="Position of parcel 47, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].position.z" valueReference="273" description="Position of parcel 47, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].position.x" valueReference="273" description="Position of parcel 48, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].position.x" valueReference="274" description="Position of parcel 48, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].position.y" valueReference="274" description="Position of parcel 48, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].position.y" valueReference="275" description="Position of parcel 48, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].position.z" valueReference="275" description="Position of parcel 48, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].position.z" valueReference="276" description="Position of parcel 48, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].position.x" valueReference="276" description="Position of parcel 49, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].position.x" valueReference="277" description="Position of parcel 49, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].position.y" valueReference="277" description="Position of parcel 49, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].position.y" valueReference="278" description="Position of parcel 49, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].position.z" valueReference="278" description="Position of parcel 49, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].position.z" valueReference="279" description="Position of parcel 49, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].position.x" valueReference="279" description="Position of parcel 50, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].position.x" valueReference="280" description="Position of parcel 50, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].position.y" valueReference="280" description="Position of parcel 50, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].position.y" valueReference="281" description="Position of parcel 50, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].position.z" valueReference="281" description="Position of parcel 50, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].position.z" valueReference="282" description="Position of parcel 50, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].velocity.x" valueReference="282" description="Velocity of parcel 1, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].velocity.x" valueReference="283" description="Velocity of parcel 1, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].velocity.y" valueReference="283" description="Velocity of parcel 1, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].velocity.y" valueReference="284" description="Velocity of parcel 1, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].velocity.z" valueReference="284" description="Velocity of parcel 1, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].velocity.z" valueReference="285" description="Velocity of parcel 1, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].velocity.x" valueReference="285" description="Velocity of parcel 2, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].velocity.x" valueReference="286" description="Velocity of parcel 2, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].velocity.y" valueReference="286" description="Velocity of parcel 2, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].velocity.y" valueReference="287" description="Velocity of parcel 2, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].velocity.z" valueReference="287" description="Velocity of parcel 2, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].velocity.z" valueReference="288" description="Velocity of parcel 2, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].velocity.x" valueReference="288" description="Velocity of parcel 3, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].velocity.x" valueReference="289" description="Velocity of parcel 3, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].velocity.y" valueReference="289" description="Velocity of parcel 3, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].velocity.y" valueReference="290" description="Velocity of parcel 3, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].velocity.z" valueReference="290" description="Velocity of parcel 3, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].velocity.z" valueReference="291" description="Velocity of parcel 3, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].velocity.x" valueReference="291" description="Velocity of parcel 4, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].velocity.x" valueReference="292" description="Velocity of parcel 4, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].velocity.y" valueReference="292" description="Velocity of parcel 4, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].velocity.y" valueReference="293" description="Velocity of parcel 4, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].velocity.z" valueReference="293" description="Velocity of parcel 4, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].velocity.z" valueReference="294" description="Velocity of parcel 4, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].velocity.x" valueReference="294" description="Velocity of parcel 5, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].velocity.x" valueReference="295" description="Velocity of parcel 5, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].velocity.y" valueReference="295" description="Velocity of parcel 5, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].velocity.y" valueReference="296" description="Velocity of parcel 5, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].velocity.z" valueReference="296" description="Velocity of parcel 5, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].velocity.z" valueReference="297" description="Velocity of parcel 5, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].velocity.x" valueReference="297" description="Velocity of parcel 6, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].velocity.x" valueReference="298" description="Velocity of parcel 6, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].velocity.y" valueReference="298" description="Velocity of parcel 6, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].velocity.y" valueReference="299" description="Velocity of parcel 6, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].velocity.z" valueReference="299" description="Velocity of parcel 6, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].velocity.z" valueReference="300" description="Velocity of parcel 6, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].velocity.x" valueReference="300" description="Velocity of parcel 7, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].velocity.x" valueReference="301" description="Velocity of parcel 7, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].velocity.y" valueReference="301" description="Velocity of parcel 7, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].velocity.y" valueReference="302" description="Velocity of parcel 7, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].velocity.z" valueReference="302" description="Velocity of parcel 7, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].velocity.z" valueReference="303" description="Velocity of parcel 7, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].velocity.x" valueReference="303" description="Velocity of parcel 8, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].velocity.x" valueReference="304" description="Velocity of parcel 8, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].velocity.y" valueReference="304" description="Velocity of parcel 8, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].velocity.y" valueReference="305" description="Velocity of parcel 8, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].velocity.z" valueReference="305" description="Velocity of parcel 8, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].velocity.z" valueReference="306" description="Velocity of parcel 8, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].velocity.x" valueReference="306" description="Velocity of parcel 9, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].velocity.x" valueReference="307" description="Velocity of parcel 9, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].velocity.y" valueReference="307" description="Velocity of parcel 9, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].velocity.y" valueReference="308" description="Velocity of parcel 9, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].velocity.z" valueReference="308" description="Velocity of parcel 9, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].velocity.z" valueReference="309" description="Velocity of parcel 9, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].velocity.x" valueReference="309" description="Velocity of parcel 10, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].velocity.x" valueReference="310" description="Velocity of parcel 10, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].velocity.y" valueReference="310" description="Velocity of parcel 10, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].velocity.y" valueReference="311" description="Velocity of parcel 10, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].velocity.z" valueReference="311" description="Velocity of parcel 10, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].velocity.z" valueReference="312" description="Velocity of parcel 10, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].velocity.x" valueReference="312" description="Velocity of parcel 11, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].velocity.x" valueReference="313" description="Velocity of parcel 11, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].velocity.y" valueReference="313" description="Velocity of parcel 11, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].velocity.y" valueReference="314" description="Velocity of parcel 11, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].velocity.z" valueReference="314" description="Velocity of parcel 11, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].velocity.z" valueReference="315" description="Velocity of parcel 11, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].velocity.x" valueReference="315" description="Velocity of parcel 12, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].velocity.x" valueReference="316" description="Velocity of parcel 12, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].velocity.y" valueReference="316" description="Velocity of parcel 12, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].velocity.y" valueReference="317" description="Velocity of parcel 12, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].velocity.z" valueReference="317" description="Velocity of parcel 12, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].velocity.z" valueReference="318" description="Velocity of parcel 12, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].velocity.x" valueReference="318" description="Velocity of parcel 13, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].velocity.x" valueReference="319" description="Velocity of parcel 13, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].velocity.y" valueReference="319" description="Velocity of parcel 13, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].velocity.y" valueReference="320" description="Velocity of parcel 13, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].velocity.z" valueReference="320" description="Velocity of parcel 13, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].velocity.z" valueReference="321" description="Velocity of parcel 13, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].velocity.x" valueReference="321" description="Velocity of parcel 14, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].velocity.x" valueReference="322" description="Velocity of parcel 14, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].velocity.y" valueReference="322" description="Velocity of parcel 14, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].velocity.y" valueReference="323" description="Velocity of parcel 14, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].velocity.z" valueReference="323" description="Velocity of parcel 14, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].velocity.z" valueReference="324" description="Velocity of parcel 14, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].velocity.x" valueReference="324" description="Velocity of parcel 15, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].velocity.x" valueReference="325" description="Velocity of parcel 15, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].velocity.y" valueReference="325" description="Velocity of parcel 15, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].velocity.y" valueReference="326" description="Velocity of parcel 15, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].velocity.z" valueReference="326" description="Velocity of parcel 15, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].velocity.z" valueReference="327" description="Velocity of parcel 15, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].velocity.x" valueReference="327" description="Velocity of parcel 16, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].velocity.x" valueReference="328" description="Velocity of parcel 16, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].velocity.y" valueReference="328" description="Velocity of parcel 16, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].velocity.y" valueReference="329" description="Velocity of parcel 16, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].velocity.z" valueReference="329" description="Velocity of parcel 16, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].velocity.z" valueReference="330" description="Velocity of parcel 16, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].velocity.x" valueReference="330" description="Velocity of parcel 17, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].velocity.x" valueReference="331" description="Velocity of parcel 17, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].velocity.y" valueReference="331" description="Velocity of parcel 17, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].velocity.y" valueReference="332" description="Velocity of parcel 17, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].velocity.z" valueReference="332" description="Velocity of parcel 17, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].velocity.z" valueReference="333" description="Velocity of parcel 17, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].velocity.x" valueReference="333" description="Velocity of parcel 18, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].velocity.x" valueReference="334" description="Velocity of parcel 18, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].velocity.y" valueReference="334" description="Velocity of parcel 18, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].velocity.y" valueReference="335" description="Velocity of parcel 18, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].velocity.z" valueReference="335" description="Velocity of parcel 18, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].velocity.z" valueReference="336" description="Velocity of parcel 18, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].velocity.x" valueReference="336" description="Velocity of parcel 19, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].velocity.x" valueReference="337" description="Velocity of parcel 19, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].velocity.y" valueReference="337" description="Velocity of parcel 19, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].velocity.y" valueReference="338" description="Velocity of parcel 19, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].velocity.z" valueReference="338" description="Velocity of parcel 19, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].velocity.z" valueReference="339" description="Velocity of parcel 19, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].velocity.x" valueReference="339" description="Velocity of parcel 20, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].velocity.x" valueReference="340" description="Velocity of parcel 20, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].velocity.y" valueReference="340" description="Velocity of parcel 20, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].velocity.y" valueReference="341" description="Velocity of parcel 20, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].velocity.z" valueReference="341" description="Velocity of parcel 20, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].velocity.z" valueReference="342" description="Velocity of parcel 20, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].velocity.x" valueReference="342" description="Velocity of parcel 21, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].velocity.x" valueReference="343" description="Velocity of parcel 21, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].velocity.y" valueReference="343" description="Velocity of parcel 21, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].velocity.y" valueReference="344" description="Velocity of parcel 21, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].velocity.z" valueReference="344" description="Velocity of parcel 21, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].velocity.z" valueReference="345" description="Velocity of parcel 21, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].velocity.x" valueReference="345" description="Velocity of parcel 22, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].velocity.x" valueReference="346" description="Velocity of parcel 22, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].velocity.y" valueReference="346" description="Velocity of parcel 22, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].velocity.y" valueReference="347" description="Velocity of parcel 22, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].velocity.z" valueReference="347" description="Velocity of parcel 22, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].velocity.z" valueReference="348" description="Velocity of parcel 22, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].velocity.x" valueReference="348" description="Velocity of parcel 23, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].velocity.x" valueReference="349" description="Velocity of parcel 23, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].velocity.y" valueReference="349" description="Velocity of parcel 23, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].velocity.y" valueReference="350" description="Velocity of parcel 23, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].velocity.z" valueReference="350" description="Velocity of parcel 23, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].velocity.z" valueReference="351" description="Velocity of parcel 23, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].velocity.x" valueReference="351" description="Velocity of parcel 24, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].velocity.x" valueReference="352" description="Velocity of parcel 24, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].velocity.y" valueReference="352" description="Velocity of parcel 24, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].velocity.y" valueReference="353" description="Velocity of parcel 24, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].velocity.z" valueReference="353" description="Velocity of parcel 24, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].velocity.z" valueReference="354" description="Velocity of parcel 24, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].velocity.x" valueReference="354" description="Velocity of parcel 25, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].velocity.x" valueReference="355" description="Velocity of parcel 25, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].velocity.y" valueReference="355" description="Velocity of parcel 25, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].velocity.y" valueReference="356" description="Velocity of parcel 25, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].velocity.z" valueReference="356" description="Velocity of parcel 25, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].velocity.z" valueReference="357" description="Velocity of parcel 25, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].velocity.x" valueReference="357" description="Velocity of parcel 26, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].velocity.x" valueReference="358" description="Velocity of parcel 26, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].velocity.y" valueReference="358" description="Velocity of parcel 26, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].velocity.y" valueReference="359" description="Velocity of parcel 26, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].velocity.z" valueReference="359" description="Velocity of parcel 26, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].velocity.z" valueReference="360" description="Velocity of parcel 26, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].velocity.x" valueReference="360" description="Velocity of parcel 27, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].velocity.x" valueReference="361" description="Velocity of parcel 27, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].velocity.y" valueReference="361" description="Velocity of parcel 27, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].velocity.y" valueReference="362" description="Velocity of parcel 27, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].velocity.z" valueReference="362" description="Velocity of parcel 27, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].velocity.z" valueReference="363" description="Velocity of parcel 27, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].velocity.x" valueReference="363" description="Velocity of parcel 28, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].velocity.x" valueReference="364" description="Velocity of parcel 28, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].velocity.y" valueReference="364" description="Velocity of parcel 28, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].velocity.y" valueReference="365" description="Velocity of parcel 28, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].velocity.z" valueReference="365" description="Velocity of parcel 28, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].velocity.z" valueReference="366" description="Velocity of parcel 28, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].velocity.x" valueReference="366" description="Velocity of parcel 29, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].velocity.x" valueReference="367" description="Velocity of parcel 29, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].velocity.y" valueReference="367" description="Velocity of parcel 29, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].velocity.y" valueReference="368" description="Velocity of parcel 29, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].velocity.z" valueReference="368" description="Velocity of parcel 29, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].velocity.z" valueReference="369" description="Velocity of parcel 29, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].velocity.x" valueReference="369" description="Velocity of parcel 30, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].velocity.x" valueReference="370" description="Velocity of parcel 30, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].velocity.y" valueReference="370" description="Velocity of parcel 30, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].velocity.y" valueReference="371" description="Velocity of parcel 30, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].velocity.z" valueReference="371" description="Velocity of parcel 30, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].velocity.z" valueReference="372" description="Velocity of parcel 30, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].velocity.x" valueReference="372" description="Velocity of parcel 31, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].velocity.x" valueReference="373" description="Velocity of parcel 31, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].velocity.y" valueReference="373" description="Velocity of parcel 31, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].velocity.y" valueReference="374" description="Velocity of parcel 31, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].velocity.z" valueReference="374" description="Velocity of parcel 31, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].velocity.z" valueReference="375" description="Velocity of parcel 31, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].velocity.x" valueReference="375" description="Velocity of parcel 32, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].velocity.x" valueReference="376" description="Velocity of parcel 32, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].velocity.y" valueReference="376" description="Velocity of parcel 32, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].velocity.y" valueReference="377" description="Velocity of parcel 32, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].velocity.z" valueReference="377" description="Velocity of parcel 32, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].velocity.z" valueReference="378" description="Velocity of parcel 32, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].velocity.x" valueReference="378" description="Velocity of parcel 33, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].velocity.x" valueReference="379" description="Velocity of parcel 33, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].velocity.y" valueReference="379" description="Velocity of parcel 33, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].velocity.y" valueReference="380" description="Velocity of parcel 33, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].velocity.z" valueReference="380" description="Velocity of parcel 33, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].velocity.z" valueReference="381" description="Velocity of parcel 33, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].velocity.x" valueReference="381" description="Velocity of parcel 34, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].velocity.x" valueReference="382" description="Velocity of parcel 34, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].velocity.y" valueReference="382" description="Velocity of parcel 34, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].velocity.y" valueReference="383" description="Velocity of parcel 34, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].velocity.z" valueReference="383" description="Velocity of parcel 34, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].velocity.z" valueReference="384" description="Velocity of parcel 34, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].velocity.x" valueReference="384" description="Velocity of parcel 35, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].velocity.x" valueReference="385" description="Velocity of parcel 35, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].velocity.y" valueReference="385" description="Velocity of parcel 35, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].velocity.y" valueReference="386" description="Velocity of parcel 35, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].velocity.z" valueReference="386" description="Velocity of parcel 35, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].velocity.z" valueReference="387" description="Velocity of parcel 35, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].velocity.x" valueReference="387" description="Velocity of parcel 36, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].velocity.x" valueReference="388" description="Velocity of parcel 36, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].velocity.y" valueReference="388" description="Velocity of parcel 36, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].velocity.y" valueReference="389" description="Velocity of parcel 36, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].velocity.z" valueReference="389" description="Velocity of parcel 36, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].velocity.z" valueReference="390" description="Velocity of parcel 36, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].velocity.x" valueReference="390" description="Velocity of parcel 37, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].velocity.x" valueReference="391" description="Velocity of parcel 37, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].velocity.y" valueReference="391" description="Velocity of parcel 37, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].velocity.y" valueReference="392" description="Velocity of parcel 37, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].velocity.z" valueReference="392" description="Velocity of parcel 37, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].velocity.z" valueReference="393" description="Velocity of parcel 37, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].velocity.x" valueReference="393" description="Velocity of parcel 38, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].velocity.x" valueReference="394" description="Velocity of parcel 38, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].velocity.y" valueReference="394" description="Velocity of parcel 38, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].velocity.y" valueReference="395" description="Velocity of parcel 38, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].velocity.z" valueReference="395" description="Velocity of parcel 38, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].velocity.z" valueReference="396" description="Velocity of parcel 38, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].velocity.x" valueReference="396" description="Velocity of parcel 39, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].velocity.x" valueReference="397" description="Velocity of parcel 39, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].velocity.y" valueReference="397" description="Velocity of parcel 39, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].velocity.y" valueReference="398" description="Velocity of parcel 39, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].velocity.z" valueReference="398" description="Velocity of parcel 39, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].velocity.z" valueReference="399" description="Velocity of parcel 39, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].velocity.x" valueReference="399" description="Velocity of parcel 40, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].velocity.x" valueReference="400" description="Velocity of parcel 40, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].velocity.y" valueReference="400" description="Velocity of parcel 40, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].velocity.y" valueReference="401" description="Velocity of parcel 40, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].velocity.z" valueReference="401" description="Velocity of parcel 40, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].velocity.z" valueReference="402" description="Velocity of parcel 40, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].velocity.x" valueReference="402" description="Velocity of parcel 41, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].velocity.x" valueReference="403" description="Velocity of parcel 41, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].velocity.y" valueReference="403" description="Velocity of parcel 41, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].velocity.y" valueReference="404" description="Velocity of parcel 41, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].velocity.z" valueReference="404" description="Velocity of parcel 41, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].velocity.z" valueReference="405" description="Velocity of parcel 41, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].velocity.x" valueReference="405" description="Velocity of parcel 42, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].velocity.x" valueReference="406" description="Velocity of parcel 42, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].velocity.y" valueReference="406" description="Velocity of parcel 42, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].velocity.y" valueReference="407" description="Velocity of parcel 42, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].velocity.z" valueReference="407" description="Velocity of parcel 42, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].velocity.z" valueReference="408" description="Velocity of parcel 42, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].velocity.x" valueReference="408" description="Velocity of parcel 43, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].velocity.x" valueReference="409" description="Velocity of parcel 43, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].velocity.y" valueReference="409" description="Velocity of parcel 43, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].velocity.y" valueReference="410" description="Velocity of parcel 43, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].velocity.z" valueReference="410" description="Velocity of parcel 43, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].velocity.z" valueReference="411" description="Velocity of parcel 43, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].velocity.x" valueReference="411" description="Velocity of parcel 44, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].velocity.x" valueReference="412" description="Velocity of parcel 44, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].velocity.y" valueReference="412" description="Velocity of parcel 44, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].velocity.y" valueReference="413" description="Velocity of parcel 44, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].velocity.z" valueReference="413" description="Velocity of parcel 44, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].velocity.z" valueReference="414" description="Velocity of parcel 44, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].velocity.x" valueReference="414" description="Velocity of parcel 45, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].velocity.x" valueReference="415" description="Velocity of parcel 45, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].velocity.y" valueReference="415" description="Velocity of parcel 45, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].velocity.y" valueReference="416" description="Velocity of parcel 45, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].velocity.z" valueReference="416" description="Velocity of parcel 45, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].velocity.z" valueReference="417" description="Velocity of parcel 45, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].velocity.x" valueReference="417" description="Velocity of parcel 46, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].velocity.x" valueReference="418" description="Velocity of parcel 46, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].velocity.y" valueReference="418" description="Velocity of parcel 46, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].velocity.y" valueReference="419" description="Velocity of parcel 46, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].velocity.z" valueReference="419" description="Velocity of parcel 46, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].velocity.z" valueReference="420" description="Velocity of parcel 46, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].velocity.x" valueReference="420" description="Velocity of parcel 47, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].velocity.x" valueReference="421" description="Velocity of parcel 47, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].velocity.y" valueReference="421" description="Velocity of parcel 47, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].velocity.y" valueReference="422" description="Velocity of parcel 47, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].velocity.z" valueReference="422" description="Velocity of parcel 47, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].velocity.z" valueReference="423" description="Velocity of parcel 47, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].velocity.x" valueReference="423" description="Velocity of parcel 48, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].velocity.x" valueReference="424" description="Velocity of parcel 48, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].velocity.y" valueReference="424" description="Velocity of parcel 48, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].velocity.y" valueReference="425" description="Velocity of parcel 48, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].velocity.z" valueReference="425" description="Velocity of parcel 48, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].velocity.z" valueReference="426" description="Velocity of parcel 48, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].velocity.x" valueReference="426" description="Velocity of parcel 49, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].velocity.x" valueReference="427" description="Velocity of parcel 49, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].velocity.y" valueReference="427" description="Velocity of parcel 49, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].velocity.y" valueReference="428" description="Velocity of parcel 49, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].velocity.z" valueReference="428" description="Velocity of parcel 49, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].velocity.z" valueReference="429" description="Velocity of parcel 49, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].velocity.x" valueReference="429" description="Velocity of parcel 50, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].velocity.x" valueReference="430" description="Velocity of parcel 50, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].velocity.y" valueReference="430" description="Velocity of parcel 50, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].velocity.y" valueReference="431" description="Velocity of parcel 50, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].velocity.z" valueReference="431" description="Velocity of parcel 50, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].velocity.z" valueReference="432" description="Velocity of parcel 50, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].drag_force.x" valueReference="432" description="Drag force on one particle of parcel 1, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].drag_force.x" valueReference="433" description="Drag force on one particle of parcel 1, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].drag_force.y" valueReference="433" description="Drag force on one particle of parcel 1, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].drag_force.y" valueReference="434" description="Drag force on one particle of parcel 1, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].drag_force.z" valueReference="434" description="Drag force on one particle of parcel 1, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].drag_force.z" valueReference="435" description="Drag force on one particle of parcel 1, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].drag_force.x" valueReference="435" description="Drag force on one particle of parcel 2, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].drag_force.x" valueReference="436" description="Drag force on one particle of parcel 2, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].drag_force.y" valueReference="436" description="Drag force on one particle of parcel 2, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].drag_force.y" valueReference="437" description="Drag force on one particle of parcel 2, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].drag_force.z" valueReference="437" description="Drag force on one particle of parcel 2, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].drag_force.z" valueReference="438" description="Drag force on one particle of parcel 2, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].drag_force.x" valueReference="438" description="Drag force on one particle of parcel 3, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].drag_force.x" valueReference="439" description="Drag force on one particle of parcel 3, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].drag_force.y" valueReference="439" description="Drag force on one particle of parcel 3, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].drag_force.y" valueReference="440" description="Drag force on one particle of parcel 3, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].drag_force.z" valueReference="440" description="Drag force on one particle of parcel 3, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].drag_force.z" valueReference="441" description="Drag force on one particle of parcel 3, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].drag_force.x" valueReference="441" description="Drag force on one particle of parcel 4, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].drag_force.x" valueReference="442" description="Drag force on one particle of parcel 4, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].drag_force.y" valueReference="442" description="Drag force on one particle of parcel 4, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].drag_force.y" valueReference="443" description="Drag force on one particle of parcel 4, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].drag_force.z" valueReference="443" description="Drag force on one particle of parcel 4, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].drag_force.z" valueReference="444" description="Drag force on one particle of parcel 4, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].drag_force.x" valueReference="444" description="Drag force on one particle of parcel 5, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].drag_force.x" valueReference="445" description="Drag force on one particle of parcel 5, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].drag_force.y" valueReference="445" description="Drag force on one particle of parcel 5, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].drag_force.y" valueReference="446" description="Drag force on one particle of parcel 5, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].drag_force.z" valueReference="446" description="Drag force on one particle of parcel 5, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].drag_force.z" valueReference="447" description="Drag force on one particle of parcel 5, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].drag_force.x" valueReference="447" description="Drag force on one particle of parcel 6, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].drag_force.x" valueReference="448" description="Drag force on one particle of parcel 6, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].drag_force.y" valueReference="448" description="Drag force on one particle of parcel 6, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].drag_force.y" valueReference="449" description="Drag force on one particle of parcel 6, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].drag_force.z" valueReference="449" description="Drag force on one particle of parcel 6, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].drag_force.z" valueReference="450" description="Drag force on one particle of parcel 6, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].drag_force.x" valueReference="450" description="Drag force on one particle of parcel 7, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].drag_force.x" valueReference="451" description="Drag force on one particle of parcel 7, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].drag_force.y" valueReference="451" description="Drag force on one particle of parcel 7, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].drag_force.y" valueReference="452" description="Drag force on one particle of parcel 7, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].drag_force.z" valueReference="452" description="Drag force on one particle of parcel 7, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].drag_force.z" valueReference="453" description="Drag force on one particle of parcel 7, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].drag_force.x" valueReference="453" description="Drag force on one particle of parcel 8, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].drag_force.x" valueReference="454" description="Drag force on one particle of parcel 8, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].drag_force.y" valueReference="454" description="Drag force on one particle of parcel 8, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].drag_force.y" valueReference="455" description="Drag force on one particle of parcel 8, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].drag_force.z" valueReference="455" description="Drag force on one particle of parcel 8, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].drag_force.z" valueReference="456" description="Drag force on one particle of parcel 8, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].drag_force.x" valueReference="456" description="Drag force on one particle of parcel 9, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].drag_force.x" valueReference="457" description="Drag force on one particle of parcel 9, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].drag_force.y" valueReference="457" description="Drag force on one particle of parcel 9, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].drag_force.y" valueReference="458" description="Drag force on one particle of parcel 9, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].drag_force.z" valueReference="458" description="Drag force on one particle of parcel 9, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].drag_force.z" valueReference="459" description="Drag force on one particle of parcel 9, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].drag_force.x" valueReference="459" description="Drag force on one particle of parcel 10, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].drag_force.x" valueReference="460" description="Drag force on one particle of parcel 10, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].drag_force.y" valueReference="460" description="Drag force on one particle of parcel 10, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].drag_force.y" valueReference="461" description="Drag force on one particle of parcel 10, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].drag_force.z" valueReference="461" description="Drag force on one particle of parcel 10, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].drag_force.z" valueReference="462" description="Drag force on one particle of parcel 10, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].drag_force.x" valueReference="462" description="Drag force on one particle of parcel 11, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].drag_force.x" valueReference="463" description="Drag force on one particle of parcel 11, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].drag_force.y" valueReference="463" description="Drag force on one particle of parcel 11, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].drag_force.y" valueReference="464" description="Drag force on one particle of parcel 11, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].drag_force.z" valueReference="464" description="Drag force on one particle of parcel 11, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].drag_force.z" valueReference="465" description="Drag force on one particle of parcel 11, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].drag_force.x" valueReference="465" description="Drag force on one particle of parcel 12, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].drag_force.x" valueReference="466" description="Drag force on one particle of parcel 12, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].drag_force.y" valueReference="466" description="Drag force on one particle of parcel 12, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].drag_force.y" valueReference="467" description="Drag force on one particle of parcel 12, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].drag_force.z" valueReference="467" description="Drag force on one particle of parcel 12, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].drag_force.z" valueReference="468" description="Drag force on one particle of parcel 12, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].drag_force.x" valueReference="468" description="Drag force on one particle of parcel 13, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].drag_force.x" valueReference="469" description="Drag force on one particle of parcel 13, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].drag_force.y" valueReference="469" description="Drag force on one particle of parcel 13, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].drag_force.y" valueReference="470" description="Drag force on one particle of parcel 13, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].drag_force.z" valueReference="470" description="Drag force on one particle of parcel 13, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].drag_force.z" valueReference="471" description="Drag force on one particle of parcel 13, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].drag_force.x" valueReference="471" description="Drag force on one particle of parcel 14, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].drag_force.x" valueReference="472" description="Drag force on one particle of parcel 14, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].drag_force.y" valueReference="472" description="Drag force on one particle of parcel 14, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].drag_force.y" valueReference="473" description="Drag force on one particle of parcel 14, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].drag_force.z" valueReference="473" description="Drag force on one particle of parcel 14, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].drag_force.z" valueReference="474" description="Drag force on one particle of parcel 14, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].drag_force.x" valueReference="474" description="Drag force on one particle of parcel 15, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].drag_force.x" valueReference="475" description="Drag force on one particle of parcel 15, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].drag_force.y" valueReference="475" description="Drag force on one particle of parcel 15, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].drag_force.y" valueReference="476" description="Drag force on one particle of parcel 15, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].drag_force.z" valueReference="476" description="Drag force on one particle of parcel 15, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].drag_force.z" valueReference="477" description="Drag force on one particle of parcel 15, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].drag_force.x" valueReference="477" description="Drag force on one particle of parcel 16, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].drag_force.x" valueReference="478" description="Drag force on one particle of parcel 16, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].drag_force.y" valueReference="478" description="Drag force on one particle of parcel 16, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].drag_force.y" valueReference="479" description="Drag force on one particle of parcel 16, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].drag_force.z" valueReference="479" description="Drag force on one particle of parcel 16, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].drag_force.z" valueReference="480" description="Drag force on one particle of parcel 16, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].drag_force.x" valueReference="480" description="Drag force on one particle of parcel 17, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].drag_force.x" valueReference="481" description="Drag force on one particle of parcel 17, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].drag_force.y" valueReference="481" description="Drag force on one particle of parcel 17, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].drag_force.y" valueReference="482" description="Drag force on one particle of parcel 17, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].drag_force.z" valueReference="482" description="Drag force on one particle of parcel 17, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].drag_force.z" valueReference="483" description="Drag force on one particle of parcel 17, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].drag_force.x" valueReference="483" description="Drag force on one particle of parcel 18, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].drag_force.x" valueReference="484" description="Drag force on one particle of parcel 18, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].drag_force.y" valueReference="484" description="Drag force on one particle of parcel 18, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].drag_force.y" valueReference="485" description="Drag force on one particle of parcel 18, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].drag_force.z" valueReference="485" description="Drag force on one particle of parcel 18, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].drag_force.z" valueReference="486" description="Drag force on one particle of parcel 18, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].drag_force.x" valueReference="486" description="Drag force on one particle of parcel 19, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].drag_force.x" valueReference="487" description="Drag force on one particle of parcel 19, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].drag_force.y" valueReference="487" description="Drag force on one particle of parcel 19, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].drag_force.y" valueReference="488" description="Drag force on one particle of parcel 19, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].drag_force.z" valueReference="488" description="Drag force on one particle of parcel 19, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].drag_force.z" valueReference="489" description="Drag force on one particle of parcel 19, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].drag_force.x" valueReference="489" description="Drag force on one particle of parcel 20, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].drag_force.x" valueReference="490" description="Drag force on one particle of parcel 20, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].drag_force.y" valueReference="490" description="Drag force on one particle of parcel 20, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].drag_force.y" valueReference="491" description="Drag force on one particle of parcel 20, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].drag_force.z" valueReference="491" description="Drag force on one particle of parcel 20, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].drag_force.z" valueReference="492" description="Drag force on one particle of parcel 20, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].drag_force.x" valueReference="492" description="Drag force on one particle of parcel 21, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].drag_force.x" valueReference="493" description="Drag force on one particle of parcel 21, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].drag_force.y" valueReference="493" description="Drag force on one particle of parcel 21, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].drag_force.y" valueReference="494" description="Drag force on one particle of parcel 21, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].drag_force.z" valueReference="494" description="Drag force on one particle of parcel 21, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].drag_force.z" valueReference="495" description="Drag force on one particle of parcel 21, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].drag_force.x" valueReference="495" description="Drag force on one particle of parcel 22, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].drag_force.x" valueReference="496" description="Drag force on one particle of parcel 22, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].drag_force.y" valueReference="496" description="Drag force on one particle of parcel 22, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].drag_force.y" valueReference="497" description="Drag force on one particle of parcel 22, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].drag_force.z" valueReference="497" description="Drag force on one particle of parcel 22, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].drag_force.z" valueReference="498" description="Drag force on one particle of parcel 22, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].drag_force.x" valueReference="498" description="Drag force on one particle of parcel 23, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].drag_force.x" valueReference="499" description="Drag force on one particle of parcel 23, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].drag_force.y" valueReference="499" description="Drag force on one particle of parcel 23, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].drag_force.y" valueReference="500" description="Drag force on one particle of parcel 23, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].drag_force.z" valueReference="500" description="Drag force on one particle of parcel 23, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].drag_force.z" valueReference="501" description="Drag force on one particle of parcel 23, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].drag_force.x" valueReference="501" description="Drag force on one particle of parcel 24, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].drag_force.x" valueReference="502" description="Drag force on one particle of parcel 24, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].drag_force.y" valueReference="502" description="Drag force on one particle of parcel 24, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].drag_force.y" valueReference="503" description="Drag force on one particle of parcel 24, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].drag_force.z" valueReference="503" description="Drag force on one particle of parcel 24, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].drag_force.z" valueReference="504" description="Drag force on one particle of parcel 24, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].drag_force.x" valueReference="504" description="Drag force on one particle of parcel 25, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].drag_force.x" valueReference="505" description="Drag force on one particle of parcel 25, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].drag_force.y" valueReference="505" description="Drag force on one particle of parcel 25, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].drag_force.y" valueReference="506" description="Drag force on one particle of parcel 25, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].drag_force.z" valueReference="506" description="Drag force on one particle of parcel 25, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].drag_force.z" valueReference="507" description="Drag force on one particle of parcel 25, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].drag_force.x" valueReference="507" description="Drag force on one particle of parcel 26, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].drag_force.x" valueReference="508" description="Drag force on one particle of parcel 26, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].drag_force.y" valueReference="508" description="Drag force on one particle of parcel 26, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].drag_force.y" valueReference="509" description="Drag force on one particle of parcel 26, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].drag_force.z" valueReference="509" description="Drag force on one particle of parcel 26, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].drag_force.z" valueReference="510" description="Drag force on one particle of parcel 26, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].drag_force.x" valueReference="510" description="Drag force on one particle of parcel 27, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].drag_force.x" valueReference="511" description="Drag force on one particle of parcel 27, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].drag_force.y" valueReference="511" description="Drag force on one particle of parcel 27, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].drag_force.y" valueReference="512" description="Drag force on one particle of parcel 27, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].drag_force.z" valueReference="512" description="Drag force on one particle of parcel 27, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].drag_force.z" valueReference="513" description="Drag force on one particle of parcel 27, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].drag_force.x" valueReference="513" description="Drag force on one particle of parcel 28, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].drag_force.x" valueReference="514" description="Drag force on one particle of parcel 28, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].drag_force.y" valueReference="514" description="Drag force on one particle of parcel 28, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].drag_force.y" valueReference="515" description="Drag force on one particle of parcel 28, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].drag_force.z" valueReference="515" description="Drag force on one particle of parcel 28, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].drag_force.z" valueReference="516" description="Drag force on one particle of parcel 28, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].drag_force.x" valueReference="516" description="Drag force on one particle of parcel 29, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].drag_force.x" valueReference="517" description="Drag force on one particle of parcel 29, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].drag_force.y" valueReference="517" description="Drag force on one particle of parcel 29, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].drag_force.y" valueReference="518" description="Drag force on one particle of parcel 29, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].drag_force.z" valueReference="518" description="Drag force on one particle of parcel 29, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].drag_force.z" valueReference="519" description="Drag force on one particle of parcel 29, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].drag_force.x" valueReference="519" description="Drag force on one particle of parcel 30, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].drag_force.x" valueReference="520" description="Drag force on one particle of parcel 30, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].drag_force.y" valueReference="520" description="Drag force on one particle of parcel 30, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].drag_force.y" valueReference="521" description="Drag force on one particle of parcel 30, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].drag_force.z" valueReference="521" description="Drag force on one particle of parcel 30, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].drag_force.z" valueReference="522" description="Drag force on one particle of parcel 30, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].drag_force.x" valueReference="522" description="Drag force on one particle of parcel 31, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].drag_force.x" valueReference="523" description="Drag force on one particle of parcel 31, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].drag_force.y" valueReference="523" description="Drag force on one particle of parcel 31, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].drag_force.y" valueReference="524" description="Drag force on one particle of parcel 31, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].drag_force.z" valueReference="524" description="Drag force on one particle of parcel 31, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].drag_force.z" valueReference="525" description="Drag force on one particle of parcel 31, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].drag_force.x" valueReference="525" description="Drag force on one particle of parcel 32, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].drag_force.x" valueReference="526" description="Drag force on one particle of parcel 32, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].drag_force.y" valueReference="526" description="Drag force on one particle of parcel 32, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].drag_force.y" valueReference="527" description="Drag force on one particle of parcel 32, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].drag_force.z" valueReference="527" description="Drag force on one particle of parcel 32, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].drag_force.z" valueReference="528" description="Drag force on one particle of parcel 32, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].drag_force.x" valueReference="528" description="Drag force on one particle of parcel 33, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].drag_force.x" valueReference="529" description="Drag force on one particle of parcel 33, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].drag_force.y" valueReference="529" description="Drag force on one particle of parcel 33, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].drag_force.y" valueReference="530" description="Drag force on one particle of parcel 33, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].drag_force.z" valueReference="530" description="Drag force on one particle of parcel 33, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].drag_force.z" valueReference="531" description="Drag force on one particle of parcel 33, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].drag_force.x" valueReference="531" description="Drag force on one particle of parcel 34, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].drag_force.x" valueReference="532" description="Drag force on one particle of parcel 34, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].drag_force.y" valueReference="532" description="Drag force on one particle of parcel 34, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].drag_force.y" valueReference="533" description="Drag force on one particle of parcel 34, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].drag_force.z" valueReference="533" description="Drag force on one particle of parcel 34, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].drag_force.z" valueReference="534" description="Drag force on one particle of parcel 34, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].drag_force.x" valueReference="534" description="Drag force on one particle of parcel 35, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].drag_force.x" valueReference="535" description="Drag force on one particle of parcel 35, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].drag_force.y" valueReference="535" description="Drag force on one particle of parcel 35, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].drag_force.y" valueReference="536" description="Drag force on one particle of parcel 35, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].drag_force.z" valueReference="536" description="Drag force on one particle of parcel 35, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].drag_force.z" valueReference="537" description="Drag force on one particle of parcel 35, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].drag_force.x" valueReference="537" description="Drag force on one particle of parcel 36, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].drag_force.x" valueReference="538" description="Drag force on one particle of parcel 36, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].drag_force.y" valueReference="538" description="Drag force on one particle of parcel 36, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].drag_force.y" valueReference="539" description="Drag force on one particle of parcel 36, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].drag_force.z" valueReference="539" description="Drag force on one particle of parcel 36, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].drag_force.z" valueReference="540" description="Drag force on one particle of parcel 36, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].drag_force.x" valueReference="540" description="Drag force on one particle of parcel 37, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].drag_force.x" valueReference="541" description="Drag force on one particle of parcel 37, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].drag_force.y" valueReference="541" description="Drag force on one particle of parcel 37, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].drag_force.y" valueReference="542" description="Drag force on one particle of parcel 37, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].drag_force.z" valueReference="542" description="Drag force on one particle of parcel 37, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].drag_force.z" valueReference="543" description="Drag force on one particle of parcel 37, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].drag_force.x" valueReference="543" description="Drag force on one particle of parcel 38, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].drag_force.x" valueReference="544" description="Drag force on one particle of parcel 38, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].drag_force.y" valueReference="544" description="Drag force on one particle of parcel 38, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].drag_force.y" valueReference="545" description="Drag force on one particle of parcel 38, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].drag_force.z" valueReference="545" description="Drag force on one particle of parcel 38, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].drag_force.z" valueReference="546" description="Drag force on one particle of parcel 38, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].drag_force.x" valueReference="546" description="Drag force on one particle of parcel 39, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].drag_force.x" valueReference="547" description="Drag force on one particle of parcel 39, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].drag_force.y" valueReference="547" description="Drag force on one particle of parcel 39, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].drag_force.y" valueReference="548" description="Drag force on one particle of parcel 39, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].drag_force.z" valueReference="548" description="Drag force on one particle of parcel 39, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].drag_force.z" valueReference="549" description="Drag force on one particle of parcel 39, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].drag_force.x" valueReference="549" description="Drag force on one particle of parcel 40, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].drag_force.x" valueReference="550" description="Drag force on one particle of parcel 40, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].drag_force.y" valueReference="550" description="Drag force on one particle of parcel 40, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].drag_force.y" valueReference="551" description="Drag force on one particle of parcel 40, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].drag_force.z" valueReference="551" description="Drag force on one particle of parcel 40, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].drag_force.z" valueReference="552" description="Drag force on one particle of parcel 40, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].drag_force.x" valueReference="552" description="Drag force on one particle of parcel 41, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].drag_force.x" valueReference="553" description="Drag force on one particle of parcel 41, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].drag_force.y" valueReference="553" description="Drag force on one particle of parcel 41, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].drag_force.y" valueReference="554" description="Drag force on one particle of parcel 41, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].drag_force.z" valueReference="554" description="Drag force on one particle of parcel 41, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].drag_force.z" valueReference="555" description="Drag force on one particle of parcel 41, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].drag_force.x" valueReference="555" description="Drag force on one particle of parcel 42, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].drag_force.x" valueReference="556" description="Drag force on one particle of parcel 42, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].drag_force.y" valueReference="556" description="Drag force on one particle of parcel 42, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].drag_force.y" valueReference="557" description="Drag force on one particle of parcel 42, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].drag_force.z" valueReference="557" description="Drag force on one particle of parcel 42, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].drag_force.z" valueReference="558" description="Drag force on one particle of parcel 42, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].drag_force.x" valueReference="558" description="Drag force on one particle of parcel 43, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].drag_force.x" valueReference="559" description="Drag force on one particle of parcel 43, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].drag_force.y" valueReference="559" description="Drag force on one particle of parcel 43, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].drag_force.y" valueReference="560" description="Drag force on one particle of parcel 43, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].drag_force.z" valueReference="560" description="Drag force on one particle of parcel 43, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].drag_force.z" valueReference="561" description="Drag force on one particle of parcel 43, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].drag_force.x" valueReference="561" description="Drag force on one particle of parcel 44, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].drag_force.x" valueReference="562" description="Drag force on one particle of parcel 44, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].drag_force.y" valueReference="562" description="Drag force on one particle of parcel 44, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].drag_force.y" valueReference="563" description="Drag force on one particle of parcel 44, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].drag_force.z" valueReference="563" description="Drag force on one particle of parcel 44, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].drag_force.z" valueReference="564" description="Drag force on one particle of parcel 44, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].drag_force.x" valueReference="564" description="Drag force on one particle of parcel 45, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].drag_force.x" valueReference="565" description="Drag force on one particle of parcel 45, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].drag_force.y" valueReference="565" description="Drag force on one particle of parcel 45, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].drag_force.y" valueReference="566" description="Drag force on one particle of parcel 45, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].drag_force.z" valueReference="566" description="Drag force on one particle of parcel 45, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].drag_force.z" valueReference="567" description="Drag force on one particle of parcel 45, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].drag_force.x" valueReference="567" description="Drag force on one particle of parcel 46, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].drag_force.x" valueReference="568" description="Drag force on one particle of parcel 46, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].drag_force.y" valueReference="568" description="Drag force on one particle of parcel 46, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].drag_force.y" valueReference="569" description="Drag force on one particle of parcel 46, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].drag_force.z" valueReference="569" description="Drag force on one particle of parcel 46, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].drag_force.z" valueReference="570" description="Drag force on one particle of parcel 46, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].drag_force.x" valueReference="570" description="Drag force on one particle of parcel 47, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].drag_force.x" valueReference="571" description="Drag force on one particle of parcel 47, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].drag_force.y" valueReference="571" description="Drag force on one particle of parcel 47, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].drag_force.y" valueReference="572" description="Drag force on one particle of parcel 47, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].drag_force.z" valueReference="572" description="Drag force on one particle of parcel 47, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].drag_force.z" valueReference="573" description="Drag force on one particle of parcel 47, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].drag_force.x" valueReference="573" description="Drag force on one particle of parcel 48, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].drag_force.x" valueReference="574" description="Drag force on one particle of parcel 48, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].drag_force.y" valueReference="574" description="Drag force on one particle of parcel 48, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].drag_force.y" valueReference="575" description="Drag force on one particle of parcel 48, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].drag_force.z" valueReference="575" description="Drag force on one particle of parcel 48, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].drag_force.z" valueReference="576" description="Drag force on one particle of parcel 48, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].drag_force.x" valueReference="576" description="Drag force on one particle of parcel 49, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].drag_force.x" valueReference="577" description="Drag force on one particle of parcel 49, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].drag_force.y" valueReference="577" description="Drag force on one particle of parcel 49, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].drag_force.y" valueReference="578" description="Drag force on one particle of parcel 49, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].drag_force.z" valueReference="578" description="Drag force on one particle of parcel 49, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].drag_force.z" valueReference="579" description="Drag force on one particle of parcel 49, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].drag_force.x" valueReference="579" description="Drag force on one particle of parcel 50, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].drag_force.x" valueReference="580" description="Drag force on one particle of parcel 50, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].drag_force.y" valueReference="580" description="Drag force on one particle of parcel 50, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].drag_force.y" valueReference="581" description="Drag force on one particle of parcel 50, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].drag_force.z" valueReference="581" description="Drag force on one particle of parcel 50, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].drag_force.z" valueReference="582" description="Drag force on one particle of parcel 50, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[1].reynolds" valueReference="582" description="Reynolds number of parcel 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[1].reynolds" valueReference="583" description="Reynolds number of parcel 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[2].reynolds" valueReference="583" description="Reynolds number of parcel 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[2].reynolds" valueReference="584" description="Reynolds number of parcel 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[3].reynolds" valueReference="584" description="Reynolds number of parcel 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[3].reynolds" valueReference="585" description="Reynolds number of parcel 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[4].reynolds" valueReference="585" description="Reynolds number of parcel 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[4].reynolds" valueReference="586" description="Reynolds number of parcel 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[5].reynolds" valueReference="586" description="Reynolds number of parcel 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[5].reynolds" valueReference="587" description="Reynolds number of parcel 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[6].reynolds" valueReference="587" description="Reynolds number of parcel 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[6].reynolds" valueReference="588" description="Reynolds number of parcel 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[7].reynolds" valueReference="588" description="Reynolds number of parcel 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[7].reynolds" valueReference="589" description="Reynolds number of parcel 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[8].reynolds" valueReference="589" description="Reynolds number of parcel 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[8].reynolds" valueReference="590" description="Reynolds number of parcel 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[9].reynolds" valueReference="590" description="Reynolds number of parcel 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[9].reynolds" valueReference="591" description="Reynolds number of parcel 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[10].reynolds" valueReference="591" description="Reynolds number of parcel 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[10].reynolds" valueReference="592" description="Reynolds number of parcel 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[11].reynolds" valueReference="592" description="Reynolds number of parcel 11" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[11].reynolds" valueReference="593" description="Reynolds number of parcel 11" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[12].reynolds" valueReference="593" description="Reynolds number of parcel 12" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[12].reynolds" valueReference="594" description="Reynolds number of parcel 12" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[13].reynolds" valueReference="594" description="Reynolds number of parcel 13" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[13].reynolds" valueReference="595" description="Reynolds number of parcel 13" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[14].reynolds" valueReference="595" description="Reynolds number of parcel 14" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[14].reynolds" valueReference="596" description="Reynolds number of parcel 14" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[15].reynolds" valueReference="596" description="Reynolds number of parcel 15" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[15].reynolds" valueReference="597" description="Reynolds number of parcel 15" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[16].reynolds" valueReference="597" description="Reynolds number of parcel 16" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[16].reynolds" valueReference="598" description="Reynolds number of parcel 16" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[17].reynolds" valueReference="598" description="Reynolds number of parcel 17" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[17].reynolds" valueReference="599" description="Reynolds number of parcel 17" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[18].reynolds" valueReference="599" description="Reynolds number of parcel 18" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[18].reynolds" valueReference="600" description="Reynolds number of parcel 18" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[19].reynolds" valueReference="600" description="Reynolds number of parcel 19" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[19].reynolds" valueReference="601" description="Reynolds number of parcel 19" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[20].reynolds" valueReference="601" description="Reynolds number of parcel 20" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[20].reynolds" valueReference="602" description="Reynolds number of parcel 20" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[21].reynolds" valueReference="602" description="Reynolds number of parcel 21" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[21].reynolds" valueReference="603" description="Reynolds number of parcel 21" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[22].reynolds" valueReference="603" description="Reynolds number of parcel 22" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[22].reynolds" valueReference="604" description="Reynolds number of parcel 22" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[23].reynolds" valueReference="604" description="Reynolds number of parcel 23" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[23].reynolds" valueReference="605" description="Reynolds number of parcel 23" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[24].reynolds" valueReference="605" description="Reynolds number of parcel 24" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[24].reynolds" valueReference="606" description="Reynolds number of parcel 24" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[25].reynolds" valueReference="606" description="Reynolds number of parcel 25" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[25].reynolds" valueReference="607" description="Reynolds number of parcel 25" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[26].reynolds" valueReference="607" description="Reynolds number of parcel 26" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[26].reynolds" valueReference="608" description="Reynolds number of parcel 26" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[27].reynolds" valueReference="608" description="Reynolds number of parcel 27" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[27].reynolds" valueReference="609" description="Reynolds number of parcel 27" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[28].reynolds" valueReference="609" description="Reynolds number of parcel 28" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[28].reynolds" valueReference="610" description="Reynolds number of parcel 28" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[29].reynolds" valueReference="610" description="Reynolds number of parcel 29" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[29].reynolds" valueReference="611" description="Reynolds number of parcel 29" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[30].reynolds" valueReference="611" description="Reynolds number of parcel 30" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[30].reynolds" valueReference="612" description="Reynolds number of parcel 30" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[31].reynolds" valueReference="612" description="Reynolds number of parcel 31" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[31].reynolds" valueReference="613" description="Reynolds number of parcel 31" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[32].reynolds" valueReference="613" description="Reynolds number of parcel 32" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[32].reynolds" valueReference="614" description="Reynolds number of parcel 32" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[33].reynolds" valueReference="614" description="Reynolds number of parcel 33" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[33].reynolds" valueReference="615" description="Reynolds number of parcel 33" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[34].reynolds" valueReference="615" description="Reynolds number of parcel 34" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[34].reynolds" valueReference="616" description="Reynolds number of parcel 34" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[35].reynolds" valueReference="616" description="Reynolds number of parcel 35" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[35].reynolds" valueReference="617" description="Reynolds number of parcel 35" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[36].reynolds" valueReference="617" description="Reynolds number of parcel 36" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[36].reynolds" valueReference="618" description="Reynolds number of parcel 36" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[37].reynolds" valueReference="618" description="Reynolds number of parcel 37" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[37].reynolds" valueReference="619" description="Reynolds number of parcel 37" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[38].reynolds" valueReference="619" description="Reynolds number of parcel 38" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[38].reynolds" valueReference="620" description="Reynolds number of parcel 38" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[39].reynolds" valueReference="620" description="Reynolds number of parcel 39" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[39].reynolds" valueReference="621" description="Reynolds number of parcel 39" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[40].reynolds" valueReference="621" description="Reynolds number of parcel 40" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[40].reynolds" valueReference="622" description="Reynolds number of parcel 40" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[41].reynolds" valueReference="622" description="Reynolds number of parcel 41" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[41].reynolds" valueReference="623" description="Reynolds number of parcel 41" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[42].reynolds" valueReference="623" description="Reynolds number of parcel 42" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[42].reynolds" valueReference="624" description="Reynolds number of parcel 42" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[43].reynolds" valueReference="624" description="Reynolds number of parcel 43" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[43].reynolds" valueReference="625" description="Reynolds number of parcel 43" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[44].reynolds" valueReference="625" description="Reynolds number of parcel 44" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[44].reynolds" valueReference="626" description="Reynolds number of parcel 44" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[45].reynolds" valueReference="626" description="Reynolds number of parcel 45" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[45].reynolds" valueReference="627" description="Reynolds number of parcel 45" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[46].reynolds" valueReference="627" description="Reynolds number of parcel 46" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[46].reynolds" valueReference="628" description="Reynolds number of parcel 46" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[47].reynolds" valueReference="628" description="Reynolds number of parcel 47" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[47].reynolds" valueReference="629" description="Reynolds number of parcel 47" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[48].reynolds" valueReference="629" description="Reynolds number of parcel 48" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[48].reynolds" valueReference="630" description="Reynolds number of parcel 48" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[49].reynolds" valueReference="630" description="Reynolds number of parcel 49" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[49].reynolds" valueReference="631" description="Reynolds number of parcel 49" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="particle[50].reynolds" valueReference="631" description="Reynolds number of parcel 50" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="particle[50].reynolds" valueReference="632" description="Reynolds number of parcel 50" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
@@ -1963,13 +1965,13 @@
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies="1 2 3 4 5"/>
+      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies="1 2 3 4 5"/>
       <Unknown index="29" dependencies="1 2 3 4 5"/>
       <Unknown index="30" dependencies="1 2 3 4 5"/>
       <Unknown index="31" dependencies="1 2 3 4 5"/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
+      <Unknown index="32" dependencies="1 2 3 4 5"/>
+      <Unknown index="33" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
       <Unknown index="136" dependencies=""/>
@@ -2269,7 +2271,7 @@
       <Unknown index="430" dependencies=""/>
       <Unknown index="431" dependencies=""/>
       <Unknown index="432" dependencies=""/>
-      <Unknown index="433" dependencies="1 2 3 4 5"/>
+      <Unknown index="433" dependencies=""/>
       <Unknown index="434" dependencies="1 2 3 4 5"/>
       <Unknown index="435" dependencies="1 2 3 4 5"/>
       <Unknown index="436" dependencies="1 2 3 4 5"/>
@@ -2469,9 +2471,9 @@
       <Unknown index="630" dependencies="1 2 3 4 5"/>
       <Unknown index="631" dependencies="1 2 3 4 5"/>
       <Unknown index="632" dependencies="1 2 3 4 5"/>
+      <Unknown index="633" dependencies="1 2 3 4 5"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="20" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="21" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="22" dependencies="6 7 8 9 10 11 12"/>
@@ -2479,13 +2481,13 @@
       <Unknown index="24" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="25" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="26" dependencies="6 7 8 9 10 11 12"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="27" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies="7 8"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies="7 8"/>
       <Unknown index="35" dependencies="7 8"/>
       <Unknown index="36" dependencies="7 8"/>
@@ -2535,7 +2537,7 @@
       <Unknown index="80" dependencies="7 8"/>
       <Unknown index="81" dependencies="7 8"/>
       <Unknown index="82" dependencies="7 8"/>
-      <Unknown index="83" dependencies="9"/>
+      <Unknown index="83" dependencies="7 8"/>
       <Unknown index="84" dependencies="9"/>
       <Unknown index="85" dependencies="9"/>
       <Unknown index="86" dependencies="9"/>
@@ -2585,7 +2587,7 @@
       <Unknown index="130" dependencies="9"/>
       <Unknown index="131" dependencies="9"/>
       <Unknown index="132" dependencies="9"/>
-      <Unknown index="133" dependencies="6 7 8 9 10 11 12"/>
+      <Unknown index="133" dependencies="9"/>
       <Unknown index="134" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="135" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="136" dependencies="6 7 8 9 10 11 12"/>
@@ -2885,7 +2887,7 @@
       <Unknown index="430" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="431" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="432" dependencies="6 7 8 9 10 11 12"/>
-      <Unknown index="433" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="433" dependencies="6 7 8 9 10 11 12"/>
       <Unknown index="434" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="435" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="436" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
@@ -3085,6 +3087,7 @@
       <Unknown index="630" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="631" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="632" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="633" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

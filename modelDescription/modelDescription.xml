@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{1c2bc7f9-6df8-29f4-aedb-eb8ac586b835}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ParticleDrag" guid="{9bfaed1a-74bf-0935-5069-d34b9e831eda}" description="A solid sphere in a uniform fluid under Schiller-Naumann drag (LAMMPS fix viscous/nonlinear), with optional gravity and buoyancy" version="0.1.0" generationTool="particle-drag-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ParticleDrag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">

@@ -187,22 +187,28 @@ fn the_force_on_the_fluid_is_minus_the_sum_of_the_parcels_drag_and_its_coefficie
 #[test]
 fn no_output_bit_depends_on_the_number_of_threads() {
     let text = polydisperse(3000, 11, "[solver]\nmethod = \"dopri5\"\n");
-    let outputs = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| {
-            let mut i = instance(&text);
-            run(&mut i, 10, 0.01);
-            let layout = i.layout().clone();
-            let vrs: Vec<u32> = (0..layout.len() as u32)
-                .filter(|&vr| {
-                    let v = layout.variable(vr).unwrap();
-                    v.base == particle_drag_fmu::model::variables::BaseType::Real
-                })
-                .collect();
-            let mut out = vec![0.0; vrs.len()];
-            i.get_real(&vrs, &mut out).unwrap();
-            out.iter().map(|x| x.to_bits()).collect::<Vec<u64>>()
-        })
+    let outputs = |threads: i32| {
+        let layout = Arc::new(Layout::build(&Scene::parse("test.toml", &text).unwrap()).unwrap());
+        let guid = Description::of(&layout).guid;
+        let mut i = Instance::new(layout, guid, false, Box::new(Quiet));
+        let threads_vr = vr(&i, "cloud.threads");
+        i.set_integer(&[threads_vr], &[threads]).unwrap();
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        run(&mut i, 10, 0.01);
+        // The instance's own pool has the threads asked for (none for one: the calling thread).
+        assert_eq!(i.worker_threads(), if threads == 1 { 0 } else { threads as usize });
+        let layout = i.layout().clone();
+        let vrs: Vec<u32> = (0..layout.len() as u32)
+            .filter(|&vr| {
+                let v = layout.variable(vr).unwrap();
+                v.base == particle_drag_fmu::model::variables::BaseType::Real
+            })
+            .collect();
+        let mut out = vec![0.0; vrs.len()];
+        i.get_real(&vrs, &mut out).unwrap();
+        out.iter().map(|x| x.to_bits()).collect::<Vec<u64>>()
     };
     let one = outputs(1);
     assert_eq!(one, outputs(2));
@@ -226,7 +232,7 @@ fn fmu_states_and_reset_bring_the_whole_cloud_back_to_the_bit() {
     let mut i = instance(&polydisperse(300, 5, "[outputs]\nparticle = [\"position\"]\n"));
     run(&mut i, 3, 0.01);
     let handle = i.get_fmu_state(None).unwrap();
-    let bytes = i.serialize_fmu_state(handle).unwrap();
+    let bytes = i.serialize_fmu_state(handle).unwrap().to_vec();
     run(&mut i, 7, 0.01);
     let end = vector(&mut i, "particle[123].position");
     i.set_fmu_state(handle).unwrap();

@@ -1,5 +1,9 @@
 //! The default `ParticleDrag.fmu` computes what it computed before scenes existed, to the bit.
 //!
+//! A regression pin: the fixture is this code's own earlier output, not an independent
+//! reference (the physics is checked against references in `tests/physics.rs`, `hard_cases.rs`
+//! and the Python tests). It holds existing users' results still, bit for bit.
+//!
 //! `tests/fixtures/default-scene-trajectories.txt` holds every Real output and `solver.steps`
 //! after every step of the scenarios below, as the last build before scenes computed them (the
 //! build with the one static variable table; `write_fixture` generated the file there). A test

@@ -251,32 +251,57 @@ fn readme_variable_table_equals_the_generated_one() {
     );
 }
 
+/// `tests/fixtures/guids.txt`: each example scene's GUID under the current canonical form.
+const GUID_FIXTURE: &str = "tests/fixtures/guids.txt";
+
 #[test]
-fn guid_is_a_content_hash() {
-    assert_eq!(guid(), Description::of(default_layout()).guid);
+fn guid_regression_pin_the_example_scenes_keep_their_guids() {
+    // A regression pin: the fixture is this recipe's own earlier output. It fails when the bytes
+    // hashed for a scene change without CANONICAL_FORM (or the crate version) changing with them,
+    // which would let an FMU state or a resources/scene.toml of one build pass for another's.
+    let mut now = format!(
+        "# canonical form {} crate {}\n",
+        particle_drag_fmu::description::guid::CANONICAL_FORM,
+        env!("CARGO_PKG_VERSION")
+    );
     let mut seen = std::collections::BTreeSet::new();
-    for (path, layout, description) in scenes() {
+    for (path, _, description) in scenes() {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let g = &description.guid;
-        assert_eq!(g.len(), 38);
-        assert!(g.starts_with('{') && g.ends_with('}'));
-        // The GUID is the hash of the description rendered without it and of the scene's fixed
-        // physics: recompute it here.
-        let unsigned = description.xml.replacen(g.as_str(), "", 1);
-        use sha2::Digest;
-        let mut physics = format!(
-            "drag={} gravity={} buoyancy={} pressure_gradient={}",
-            layout.drag.name(),
-            layout.gravity,
-            layout.buoyancy,
-            layout.pressure_gradient
-        );
-        if let Some(cloud) = &layout.cloud {
-            physics += &format!(" cloud={cloud:?}");
-        }
-        let digest = sha2::Sha256::digest([unsigned.as_bytes(), b"\0", physics.as_bytes()].concat());
-        let hex: String = digest[..4].iter().map(|b| format!("{b:02x}")).collect();
-        assert_eq!(&g[1..9], hex, "{}", path.display());
-        assert!(seen.insert(g.clone()), "{} shares its GUID with another scene", path.display());
+        assert!(g.len() == 38 && g.starts_with('{') && g.ends_with('}'), "{g}");
+        assert!(seen.insert(g.clone()), "{name} shares its GUID with another scene");
+        now += &format!("{name} {g}\n");
+    }
+    let fixture = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(GUID_FIXTURE)).unwrap_or_default();
+    let known: Vec<&str> = fixture.lines().filter(|l| !l.starts_with("//") && !l.trim().is_empty()).collect();
+    let want: Vec<&str> = now.lines().collect();
+    assert_eq!(
+        known, want,
+        "{GUID_FIXTURE} differs from the GUIDs now. If the canonical form changed on purpose (and \
+         CANONICAL_FORM or the crate version with it), write this below its header:\n{now}"
+    );
+}
+
+#[test]
+fn the_guid_is_the_one_the_description_carries_and_ignores_where_the_scene_writes_its_values() {
+    assert_eq!(guid(), Description::guid_of(default_layout()));
+    for (path, layout, description) in scenes() {
+        assert_eq!(Description::guid_of(&layout), description.guid, "{}", path.display());
+        assert_eq!(description.xml.matches(description.guid.as_str()).count(), 1, "{}", path.display());
+    }
+    // The same scene written in another order, with comments: the same values, so the same GUID
+    // (a hash of a Debug string with the values' places in the file would differ).
+    let a = "[model]\nname = \"Spans\"\n[cloud]\ncount = 20\nseed = 4\nparcel_size = 3.0\n\
+             radius = { lognormal = { median = 3e-5, geometric_std = 1.5, min = 1e-5 } }\n[effects.gravity]\n";
+    let b = "# the same cloud\n[effects.gravity]\n\n[model]\nname = \"Spans\"\n[cloud]\n\
+             radius = { lognormal = { min = 1e-5, geometric_std = 1.5, median = 3e-5 } }\n\
+             parcel_size = 3.0   # real particles per parcel\nseed = 4\ncount = 20\n";
+    let guid_of =
+        |text: &str| Description::guid_of(&Layout::build(&Scene::parse("spans.toml", text).unwrap()).unwrap());
+    assert_eq!(guid_of(a), guid_of(b));
+    // ...and any value that differs gives another.
+    for changed in [a.replace("seed = 4", "seed = 5"), a.replace("min = 1e-5", "min = 2e-5"), a.replace("20", "21")] {
+        assert_ne!(guid_of(a), guid_of(&changed), "{changed}");
     }
 }
 

@@ -8,7 +8,7 @@
 
 use std::fmt::Display;
 
-use super::elements;
+use super::guard::elements;
 use crate::decimal::Decimal;
 use crate::model::layout::Layout;
 

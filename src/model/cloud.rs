@@ -5,12 +5,13 @@
 //! [`Problem`] a one-particle scene builds (so a cloud of identical parcels gives the one-particle
 //! result bit for bit), except exponential Euler at a fixed step, which runs across parcels in
 //! vector lanes ([`crate::solver::batch`]). Parcels are independent over a step, so the step runs
-//! on all cores (rayon) above [`PARALLEL_FROM`] parcels, and the sums behind the outputs are
+//! on the instance's own threads ([`super::workers`]) from [`PARALLEL_FROM`] parcels on, and the sums behind the outputs are
 //! taken over fixed chunks in a fixed order: no output bit depends on the number of threads.
 //!
 //! A parcel that leaves the scene's domain is moved behind the active ones (a stable partition:
 //! the active ones keep their order) and costs nothing more; what left is counted by face.
 
+use rayon::ThreadPool;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -119,10 +120,27 @@ pub struct Cloud {
     scratch: Scratch,
 }
 
-/// Working memory of [`Cloud::advance`]: not part of the cloud's state, so a copy (an FMU state)
-/// starts without it and two clouds compare equal whatever it holds.
+/// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
+type ChunkResult = Result<u64, (usize, SolveError)>;
+
+/// Working memory of [`Cloud::advance`], kept between steps so that a step allocates nothing once
+/// the cloud has run one: not part of the cloud's state, so a copy (an FMU state) starts without
+/// it and two clouds compare equal whatever it holds.
 #[derive(Debug, Default)]
-struct Scratch(Vec<Motion>);
+struct Scratch {
+    /// The new motion, swapped with the old when no parcel escaped.
+    next: Vec<Motion>,
+    /// Each chunk's result.
+    results: Vec<ChunkResult>,
+    /// Whether the parcel in each slot left the domain in this step.
+    gone: Vec<bool>,
+    /// The lane kernel's working memory, one per chunk (chunks run in parallel).
+    lanes: Vec<batch::Buffers>,
+    /// The slots in their new order, and the particles and ids in it (the stable partition).
+    order: Vec<usize>,
+    particles: Vec<[f64; 2]>,
+    ids: Vec<u32>,
+}
 
 impl Clone for Scratch {
     fn clone(&self) -> Self {
@@ -302,7 +320,8 @@ impl Cloud {
 
     /// Advances every active parcel by `h` under `fluid` (whose velocity changes at `a_f`) and
     /// `forces`, each with its own copy of `template` and its own memory; then removes what left
-    /// `domain`, the step having begun at `t` of a run that began at `start`.
+    /// `domain`, the step having begun at `t` of a run that began at `start`. From
+    /// [`PARALLEL_FROM`] active parcels on the chunks run on `pool`, if there is one.
     ///
     /// On an error (the first failing parcel's, by slot) nothing changes.
     #[allow(clippy::too_many_arguments)]
@@ -315,14 +334,15 @@ impl Cloud {
         h: f64,
         domain: Option<&CloudDomain>,
         times: (f64, f64),
+        pool: Option<&ThreadPool>,
     ) -> Result<(), (usize, SolveError)> {
         let active = self.active;
         // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
         // chunk reads the old motion and writes the new (one pass over memory each way), and a
         // cloud with no escapes swaps the buffers instead of copying back.
-        let mut next = std::mem::take(&mut self.scratch.0);
-        if next.len() != self.motion.len() {
-            next.clone_from(&self.motion);
+        let mut scratch = std::mem::take(&mut self.scratch);
+        if scratch.next.len() != self.motion.len() {
+            scratch.next.clone_from(&self.motion);
         }
         let particles = &self.particles[..active];
         let old = &self.motion[..active];
@@ -330,45 +350,59 @@ impl Cloud {
             Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
             _ => None,
         };
-        type Chunk<'c> = (usize, ((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]));
+        type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut batch::Buffers));
         let frozen = Frozen { fluid, forces, a_f, h };
-        let step = |(k, ((new, old), particles)): Chunk| {
+        let step = |(k, (((new, old), particles), buffers)): Chunk| {
             let offset = k * CHUNK;
             match vector_step {
-                Some(step) => lanes_chunk(old, new, particles, &frozen, step),
+                Some(step) => lanes_chunk(old, new, particles, &frozen, step, buffers),
                 None => scalar_chunk(old, new, particles, &frozen, template),
             }
             .map_err(|(j, e)| (offset + j, e))
         };
-        let new = &mut next[..active];
-        let results: Vec<Result<u64, (usize, SolveError)>> = if active >= PARALLEL_FROM {
-            new.par_chunks_mut(CHUNK)
-                .zip(old.par_chunks(CHUNK))
-                .zip(particles.par_chunks(CHUNK))
-                .enumerate()
-                .map(step)
-                .collect()
-        } else {
-            new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK)).enumerate().map(step).collect()
-        };
-        let failed = results.iter().find_map(|r| r.as_ref().err().cloned());
+        let chunks = active.div_ceil(CHUNK);
+        if scratch.lanes.len() < chunks {
+            scratch.lanes.resize_with(chunks, Default::default);
+        }
+        let new = &mut scratch.next[..active];
+        let lanes = &mut scratch.lanes[..chunks];
+        let results = &mut scratch.results;
+        match pool {
+            Some(pool) if active >= PARALLEL_FROM => pool.install(|| {
+                new.par_chunks_mut(CHUNK)
+                    .zip(old.par_chunks(CHUNK))
+                    .zip(particles.par_chunks(CHUNK))
+                    .zip(lanes.par_iter_mut())
+                    .enumerate()
+                    .map(step)
+                    .collect_into_vec(results)
+            }),
+            _ => {
+                results.clear();
+                let chunks = new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK));
+                results.extend(chunks.zip(lanes.iter_mut()).enumerate().map(step));
+            }
+        }
+        let failed = scratch.results.iter().find_map(|r| r.as_ref().err().cloned());
         if let Some((s, e)) = failed {
-            self.scratch.0 = next;
+            self.scratch = scratch;
             return Err((self.id[s] as usize, e));
         }
-        self.steps = results.into_iter().map(|r| r.expect("no chunk failed")).sum();
-        let gone: Vec<bool> = match domain {
-            None => Vec::new(),
-            Some(domain) => next[..active].iter().map(|m| !domain.contains(m.position)).collect(),
-        };
+        self.steps = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
+        let next = &scratch.next;
+        let gone = &mut scratch.gone;
+        gone.clear();
+        if let Some(domain) = domain {
+            gone.extend(next[..active].iter().map(|m| !domain.contains(m.position)));
+        }
         if !gone.iter().any(|g| *g) {
             if active == self.motion.len() {
-                std::mem::swap(&mut self.motion, &mut next);
+                std::mem::swap(&mut self.motion, &mut scratch.next);
             } else {
                 // The escaped parcels' motion, behind the active ones, stays where it is.
                 self.motion[..active].copy_from_slice(&next[..active]);
             }
-            self.scratch.0 = next;
+            self.scratch = scratch;
             return Ok(());
         }
         let domain = domain.expect("only a domain removes parcels");
@@ -377,9 +411,13 @@ impl Cloud {
         }
         // The stable partition: the parcels still in the cloud keep their order, those that just
         // left follow, then those that left before.
-        let order: Vec<usize> = (0..active).filter(|&s| !gone[s]).chain((0..active).filter(|&s| gone[s])).collect();
-        let particles: Vec<[f64; 2]> = order.iter().map(|&s| self.particles[s]).collect();
-        let ids: Vec<u32> = order.iter().map(|&s| self.id[s]).collect();
+        let (order, particles, ids) = (&mut scratch.order, &mut scratch.particles, &mut scratch.ids);
+        order.clear();
+        order.extend((0..active).filter(|&s| !gone[s]).chain((0..active).filter(|&s| gone[s])));
+        particles.clear();
+        particles.extend(order.iter().map(|&s| self.particles[s]));
+        ids.clear();
+        ids.extend(order.iter().map(|&s| self.id[s]));
         for (k, &s) in order.iter().enumerate() {
             self.motion[k] = next[s];
             self.particles[k] = particles[k];
@@ -387,7 +425,7 @@ impl Cloud {
             self.slot[ids[k] as usize] = k as u32;
         }
         self.active = gone.iter().filter(|g| !**g).count();
-        self.scratch.0 = next;
+        self.scratch = scratch;
         Ok(())
     }
 
@@ -466,6 +504,7 @@ fn lanes_chunk(
     particles: &[[f64; 2]],
     frozen: &Frozen,
     step: Option<f64>,
+    buffers: &mut batch::Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
     let mut coefficients = [[0.0; CHUNK]; 6];
@@ -498,7 +537,7 @@ fn lanes_chunk(
         position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
         velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
     };
-    let steps = batch::exponential_euler(&problem, state, frozen.h, step)?;
+    let steps = batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)?;
     for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
         *m = Motion {
             position: [position[0][j], position[1][j], position[2][j]],
@@ -582,8 +621,9 @@ struct Sums {
 }
 
 impl Cloud {
-    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`.
-    pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3) -> Aggregates {
+    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`; from
+    /// [`PARALLEL_FROM`] active parcels on, summed on `pool` if there is one.
+    pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3, pool: Option<&ThreadPool>) -> Aggregates {
         let active = self.active;
         let sums = |(motion, particles): (&[Motion], &[[f64; 2]])| {
             let mut s = Sums::default();
@@ -603,10 +643,11 @@ impl Cloud {
             s
         };
         let (motion, particles) = (&self.motion[..active], &self.particles[..active]);
-        let partial: Vec<Sums> = if active >= PARALLEL_FROM {
-            motion.par_chunks(CHUNK).zip(particles.par_chunks(CHUNK)).map(sums).collect()
-        } else {
-            motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).map(sums).collect()
+        let partial: Vec<Sums> = match pool {
+            Some(pool) if active >= PARALLEL_FROM => {
+                pool.install(|| motion.par_chunks(CHUNK).zip(particles.par_chunks(CHUNK)).map(sums).collect())
+            }
+            _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).map(sums).collect(),
         };
         // Combined in chunk order, whatever thread computed each chunk.
         let mut total = Sums::default();

@@ -4,10 +4,14 @@
 //! pointer is an unknown handle, never a memory access. A state is checked whole before any of it
 //! is used: a refused state changes nothing.
 
+use std::sync::OnceLock;
+
 use crate::decimal::Decimals;
 use crate::physics::Vec3;
 use crate::solver::{MethodKind, State};
 
+use super::body::Body;
+use super::cloud::Cloud;
 use super::instance::{CallResult, Failure, Instance, MAX_FMU_STATES};
 use super::layout::Quantity;
 use super::lifecycle::States;
@@ -15,14 +19,34 @@ use super::logging::Status;
 use super::snapshot::{self, Snapshot};
 use super::variables::{BaseType, Causality};
 
+/// An FMU state the instance holds for the master, with its serialized bytes once a master
+/// asked for them (fmi2SerializedFMUstateSize and then fmi2SerializeFMUstate encode it once).
+pub struct HeldState {
+    snapshot: Snapshot,
+    bytes: OnceLock<Vec<u8>>,
+}
+
+impl HeldState {
+    fn new(snapshot: Snapshot) -> Self {
+        HeldState { snapshot, bytes: OnceLock::new() }
+    }
+}
+
 impl Instance {
     /// The instance's future as plain values.
     pub fn snapshot(&self) -> Snapshot {
+        // A cloud scene's snapshot keeps the (unused) particle motion at zero, as the format has it.
+        let (particle, cloud) = match &self.body {
+            Body::Particle(motion) => (*motion, None),
+            Body::Cloud(cloud) => {
+                (State { position: Vec3::zeros(), velocity: Vec3::zeros() }, Some(Cloud::clone(cloud)))
+            }
+        };
         Snapshot {
             state: self.state.bits(),
             values: self.values.clone(),
-            position: self.motion.position.into(),
-            velocity: self.motion.velocity.into(),
+            position: particle.position.into(),
+            velocity: particle.velocity.into(),
             steps: self.steps,
             input_derivatives: self.input_derivatives,
             start_time: self.start_time,
@@ -31,7 +55,7 @@ impl Instance {
             master_tolerance: self.master_tolerance,
             solver_next_step: self.solver.next_step(),
             solver_carried_acceleration: self.solver.carried_acceleration().map(Into::into),
-            cloud: self.cloud.clone(),
+            cloud,
         }
     }
 
@@ -111,7 +135,10 @@ impl Instance {
     pub fn restore(&mut self, s: &Snapshot) -> CallResult {
         self.state = self.check_snapshot(s)?;
         self.values.clone_from(&s.values);
-        self.motion = State { position: Vec3::from(s.position), velocity: Vec3::from(s.velocity) };
+        self.body = match &s.cloud {
+            None => Body::Particle(State { position: Vec3::from(s.position), velocity: Vec3::from(s.velocity) }),
+            Some(cloud) => Body::Cloud(Box::new(cloud.clone())),
+        };
         self.steps = s.steps;
         self.input_derivatives = s.input_derivatives;
         self.start_time = s.start_time;
@@ -121,7 +148,6 @@ impl Instance {
         self.solver = self.configured_integrator();
         self.solver.set_next_step(s.solver_next_step);
         self.solver.set_carried_acceleration(s.solver_carried_acceleration.map(Vec3::from));
-        self.cloud.clone_from(&s.cloud);
         // The restored motion is the state's, whatever start values it was loaded from.
         self.loaded_from = None;
         Ok(Status::Ok)
@@ -129,22 +155,16 @@ impl Instance {
 
     fn store_state(&mut self, existing: Option<u64>, s: Snapshot) -> CallResult<u64> {
         if let Some(handle) = existing {
-            let slot = self.held_state(handle)?;
-            *slot = s;
+            let slot = self.fmu_states.get_mut(&handle).ok_or_else(|| unknown(handle))?;
+            *slot = HeldState::new(s);
             return Ok(handle);
         }
         if self.fmu_states.len() >= MAX_FMU_STATES {
             return Err(Failure::error(format!("{MAX_FMU_STATES} FMU states are held already: free some first")));
         }
         self.last_handle += 1;
-        self.fmu_states.insert(self.last_handle, s);
+        self.fmu_states.insert(self.last_handle, HeldState::new(s));
         Ok(self.last_handle)
-    }
-
-    fn held_state(&mut self, handle: u64) -> CallResult<&mut Snapshot> {
-        self.fmu_states.get_mut(&handle).ok_or_else(|| {
-            Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)"))
-        })
     }
 
     /// fmi2GetFMUstate: stores the current state under a new handle, or over `existing`.
@@ -155,8 +175,12 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub fn set_fmu_state(&mut self, handle: u64) -> CallResult {
-        let s = self.held_state(handle)?.clone();
-        self.restore(&s)
+        // Out of the map while it is restored (restore needs the whole instance), then back
+        // under its handle: no copy of the state.
+        let held = self.fmu_states.remove(&handle).ok_or_else(|| unknown(handle))?;
+        let restored = self.restore(&held.snapshot);
+        self.fmu_states.insert(handle, held);
+        restored
     }
 
     /// fmi2FreeFMUstate.
@@ -166,10 +190,11 @@ impl Instance {
         })
     }
 
-    /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state.
-    pub fn serialize_fmu_state(&mut self, handle: u64) -> CallResult<Vec<u8>> {
-        let s = self.held_state(handle)?.clone();
-        Ok(snapshot::encode(&s, &self.guid))
+    /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize: the bytes of a held state, encoded
+    /// the first time they are asked for and kept with the state.
+    pub fn serialize_fmu_state(&self, handle: u64) -> CallResult<&[u8]> {
+        let held = self.fmu_states.get(&handle).ok_or_else(|| unknown(handle))?;
+        Ok(held.bytes.get_or_init(|| snapshot::encode(&held.snapshot, &self.guid)))
     }
 
     /// fmi2DeSerializeFMUstate: a held state from bytes, checked whole before it is kept.
@@ -178,6 +203,11 @@ impl Instance {
         self.check_snapshot(&s)?;
         self.store_state(existing, s)
     }
+}
+
+/// The failure for a handle the instance does not hold.
+fn unknown(handle: u64) -> Failure {
+    Failure::error(format!("FMUstate {handle:#x} is not a state of this instance (freed, or from elsewhere)"))
 }
 
 #[cfg(test)]

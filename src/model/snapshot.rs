@@ -64,14 +64,17 @@ fn checksum(bytes: &[u8]) -> [u8; CHECKSUM_LEN] {
 
 /// The bytes of `snapshot`, for model `guid`.
 pub fn encode(snapshot: &Snapshot, guid: &str) -> Vec<u8> {
-    let payload = postcard::to_allocvec(snapshot).expect("a snapshot of plain values always encodes");
-    let mut out = Vec::with_capacity(payload.len() + guid.len() + 32);
+    let mut out = Vec::new();
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&(guid.len() as u16).to_le_bytes());
     out.extend_from_slice(guid.as_bytes());
-    out.extend_from_slice(&(payload.len() as u32).to_le_bytes());
-    out.extend_from_slice(&payload);
+    // The payload goes straight behind its length, which is filled in once it is known.
+    let length_at = out.len();
+    out.extend_from_slice(&[0; 4]);
+    let mut out = postcard::to_extend(snapshot, out).expect("a snapshot of plain values always encodes");
+    let payload = (out.len() - length_at - 4) as u32;
+    out[length_at..length_at + 4].copy_from_slice(&payload.to_le_bytes());
     let sum = checksum(&out);
     out.extend_from_slice(&sum);
     out

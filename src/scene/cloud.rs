@@ -142,6 +142,8 @@ pub struct CloudScene {
     pub parcel_size: Located<f64>,
     /// The seed of every drawn quantity.
     pub seed: u64,
+    /// The start value of the parameter `cloud.threads` (0: one thread per core).
+    pub threads: Located<f64>,
     /// Radius \[m\].
     pub radius: ScalarSpec,
     /// Material density \[kg/m³\].
@@ -164,6 +166,8 @@ pub struct CloudSection {
     pub parcel_size: Option<Spanned<f64>>,
     /// Seed of the drawn quantities (default 0).
     pub seed: Option<Spanned<i64>>,
+    /// Threads for the cloud's step and sums (default 0: one per core).
+    pub threads: Option<Spanned<i64>>,
     /// A number, a list, `{ lognormal = {…} }` or `{ uniform = {…} }`.
     pub radius: Option<Spanned<toml::Value>>,
     /// As `radius`.
@@ -249,6 +253,8 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
         count,
         parcel_size: Located::new(raw.parcel_size, 1.0),
         seed,
+        // The layout checks the range, naming the line.
+        threads: Located::new(raw.threads.map(|t| Spanned::new(t.span(), *t.get_ref() as f64)), 0.0),
         radius,
         density,
         initial_position,

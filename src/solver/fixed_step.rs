@@ -117,6 +117,16 @@ impl FixedStep {
     }
 }
 
+/// The step `h` with `remaining` of the interval left, and whether it is the last: within 1e-9
+/// of the end it lands exactly on the end rather than leave a sliver. The one rule of every
+/// fixed-step loop, the vector lanes' included ([`super::batch`]), so that both take the same
+/// steps.
+#[inline(always)]
+pub(crate) fn landing(h: f64, remaining: f64) -> (f64, bool) {
+    let last = h >= remaining * (1.0 - 1e-9);
+    (if last { remaining } else { h }, last)
+}
+
 impl Method for FixedStep {
     fn advance(&mut self, problem: &Problem, state: &State, interval: f64) -> Result<(State, Stats), SolveError> {
         let mut stats = Stats::default();
@@ -152,9 +162,7 @@ impl Method for FixedStep {
                     h = STABILITY_SAFETY * limit;
                 }
             }
-            // Land exactly on the point rather than leave a sliver.
-            let last = h >= remaining * (1.0 - 1e-9);
-            let h = if last { remaining } else { h };
+            let (h, last) = landing(h, remaining);
             let carried = acc;
             let (next, evaluations) = self.step(problem, &current, s, h, &mut acc);
             stats.drag_evaluations += evaluations;

@@ -4,13 +4,13 @@
 //! The recurrence cancels catastrophically for small |z|; there the Taylor series of φ_5
 //! is summed and the lower ones follow from the stable backward form φ_k = 1/k! + z·φ_{k+1}.
 
-/// Below this |z| the series is used.
-const SERIES_LIMIT: f64 = 1.0;
+/// Below this |z| the series is used (here and in the vector lanes, [`super::batch`]).
+pub(crate) const SERIES_LIMIT: f64 = 1.0;
 /// Terms of the φ_5 series: the first neglected term is below 1e-21 of φ_5 for |z| < 1.
 const SERIES_TERMS: usize = 17;
 
 /// Taylor coefficients of φ_5: 1/(j+5)! for j = 0..SERIES_TERMS.
-const PHI5_SERIES: [f64; SERIES_TERMS] = {
+pub(crate) const PHI5_SERIES: [f64; SERIES_TERMS] = {
     let mut c = [0.0; SERIES_TERMS];
     let mut value = 1.0 / 120.0;
     let mut j = 0;

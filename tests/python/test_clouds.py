@@ -16,7 +16,8 @@ and the scene files (read with ``tomllib``), never from an FMU run:
    between d/|u - v_t| and d/|u - v_t| + tau_Stokes; the escape outputs equal the sums over the
    per-parcel data; FMU states (and their bytes) hold the escapes, and fmi2Reset empties them;
 3. 3000 parcels (above the parallel threshold of 1024) give the same output bits with 1, 2 and 3
-   rayon threads (``RAYON_NUM_THREADS``, in fresh processes), for the default method and for
+   threads of the instance's own pool (``cloud.threads``, in fresh processes; none is left once the
+   instance is freed), for the default method and for
    exponential Euler at a fixed step (the vector-lane path);
 4. the same seed gives the same radii in a fresh process, and fmi2Reset draws the start cloud again;
 5. ``examples/cloud.py --quick`` runs and writes its files; its numbers hold the force on the gas at
@@ -481,6 +482,8 @@ def threads():
         return int(next(line for line in f if line.startswith("Threads:")).split()[1])
 fmu = FMU2Slave(guid=job["guid"], unzipDirectory=job["unzipdir"], modelIdentifier=job["model"], instanceName="child")
 fmu.instantiate()
+if job["threads"] is not None:
+    fmu.setInteger([job["threads_vr"]], [job["threads"]])
 fmu.setupExperiment(startTime=0.0)
 fmu.enterInitializationMode()
 fmu.exitInitializationMode()
@@ -498,6 +501,7 @@ for k in range(job["steps"]):
     sample()
 fmu.terminate()
 fmu.freeInstance()
+counts.append(threads())
 np.save(job["out"] + ".reals.npy", np.array(reals, dtype=np.float64))
 np.save(job["out"] + ".integers.npy", np.array(integers, dtype=np.int64))
 json.dump({"threads": counts}, open(job["out"] + ".json", "w"))
@@ -508,11 +512,12 @@ def start_child(built: Built, reals: list[str], integers: list[str], steps: int,
                 threads: int | None = None):
     """Starts CHILD on `built`; `finish` waits for it and returns what it recorded."""
     job = {"guid": built.md.guid, "unzipdir": str(built.unzipdir), "model": built.name, "steps": steps, "h": h,
+           "threads": threads, "threads_vr": built.vr["cloud.threads"],
            "reals": [built.vr[n] for n in reals], "integers": [built.vr[n] for n in integers], "out": str(out)}
     env = dict(os.environ)
+    # The instance's own pool is sized by cloud.threads alone here (0, its default, would read
+    # RAYON_NUM_THREADS).
     env.pop("RAYON_NUM_THREADS", None)
-    if threads is not None:
-        env["RAYON_NUM_THREADS"] = str(threads)
     pathlib.Path(f"{out}.job.json").write_text(json.dumps(job))
     process = subprocess.Popen([sys.executable, "-c", CHILD, f"{out}.job.json"], env=env, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, text=True)
@@ -539,8 +544,10 @@ def test_no_output_bit_depends_on_the_number_of_threads(clouds, scene, tmp_path)
     children = {k: start_child(built, real, integer, 20, 0.05, tmp_path / f"threads{k}", threads=k) for k in (1, 2, 3)}
     runs = {k: finish(child) for k, child in children.items()}
     for k, (_, _, counts) in runs.items():
-        # The first parallel step starts rayon's pool: k worker threads.
-        assert counts[1] - counts[0] == k, (k, counts)
+        # The first parallel step starts the instance's pool of cloud.threads = k threads (none for
+        # one: the step runs on the calling thread), and freeing the instance ends them.
+        assert counts[1] - counts[0] == (0 if k == 1 else k), (k, counts)
+        assert counts[2] == counts[0], (k, counts)
     reals, integers, _ = runs[1]
     assert np.all(np.isfinite(reals))
     for k in (2, 3):

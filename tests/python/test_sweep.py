@@ -134,5 +134,14 @@ def test_command_line_in_process(sweep, fmu_path, tmp_path, capsys):
     sweep.main(["--workers", "0", "--fmu", fmu_path, "--diameters", "3", "--densities", "2", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert "12 cases" in out and "cases/s" in out
-    assert len(sweep.read_csv(tmp_path / "sweep.csv")) == 12
+    rows = sweep.read_csv(tmp_path / "sweep.csv")
+    assert len(rows) == 12
+    # What the command line wrote is the physics: each case's terminal velocity against brentq.
+    for row in rows:
+        rho_p, rho_f = row["particle_density_kg_m3"], row["fluid_density_kg_m3"]
+        speed = ref.terminal_slip_speed(row["diameter_m"] / 2, rho_p, rho_f, row["viscosity_Pa_s"],
+                                        ref.STANDARD_GRAVITY, buoyancy=True)
+        expected = -speed if rho_p > rho_f else speed
+        v = row["v_terminal_m_s"]
+        assert abs(v - expected) <= 1e-9 * speed, f"case {row['case']}: v_t {v} vs brentq {expected}"
     assert (tmp_path / "sweep.png").stat().st_size > 10_000

@@ -24,6 +24,7 @@ use std::process::{Command, ExitCode};
 
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::docs;
+use particle_drag_fmu::fmi2::EXPORTED;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::scene::{DEFAULT_SCENE_FILE, Scene};
 use zip::write::SimpleFileOptions;
@@ -68,6 +69,39 @@ fn build_library(plain: bool) -> Result<PathBuf, String> {
         });
     }
     Ok(so)
+}
+
+/// Refuses a library whose dynamic symbol table exports anything but the 34 fmi2 functions, or
+/// lacks one of them (a linker that ignored the version script, a dependency's `#[no_mangle]`).
+fn check_exports(so: &Path) -> Result<(), String> {
+    let out = Command::new("objdump")
+        .arg("-T")
+        .arg(so)
+        .output()
+        .map_err(|e| format!("cannot run objdump (binutils; see scripts/setup) on {}: {e}", so.display()))?;
+    if !out.status.success() {
+        return Err(format!("objdump -T {} failed: {}", so.display(), String::from_utf8_lossy(&out.stderr)));
+    }
+    let table = String::from_utf8_lossy(&out.stdout);
+    // Defined symbols of any kind (functions, objects) in a section other than *UND*.
+    let mut exported: Vec<&str> = table
+        .lines()
+        .filter(|l| (l.contains(" DF ") || l.contains(" DO ")) && !l.contains("*UND*"))
+        .filter_map(|l| l.split_whitespace().last())
+        .collect();
+    exported.sort_unstable();
+    let extra: Vec<&str> = exported.iter().copied().filter(|s| !EXPORTED.contains(s)).collect();
+    let missing: Vec<&str> = EXPORTED.iter().copied().filter(|s| !exported.contains(s)).collect();
+    if extra.is_empty() && missing.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "{} must export exactly the {} fmi2 functions: it also exports [{}] and lacks [{}]",
+        so.display(),
+        EXPORTED.len(),
+        extra.join(", "),
+        missing.join(", ")
+    ))
 }
 
 /// Writes `entries` (archive path, bytes) as a reproducible zip.
@@ -145,6 +179,7 @@ fn package_scene(loaded: Loaded, library: &[u8]) -> Result<PathBuf, String> {
 fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
     let scenes = load_all(paths)?;
     let so = build_library(plain)?;
+    check_exports(&so)?;
     let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     for loaded in scenes {
         println!("wrote {}", package_scene(loaded, &library)?.display());

@@ -6,16 +6,17 @@
 //! ModelVariables, ModelStructure. A test parses it back with fmi-schema (the typed round trip)
 //! and `fmpy validate` checks it against the standard.
 //!
-//! The GUID is a hash of the description itself (rendered with an empty GUID) and of the scene's
-//! fixed physics ([`Layout::physics`]), so it is the same for every build of the same scene and
-//! changes whenever a variable or an effect does; fmi2Instantiate rebuilds the description from
-//! the FMU's `resources/scene.toml` and refuses a GUID that differs.
+//! The GUID ([`guid`]) is a hash of a canonical form of the layout, so it is the same for every
+//! build of the same scene and changes whenever a variable or an effect does; fmi2Instantiate
+//! computes it from the FMU's `resources/scene.toml` (without rendering this XML) and refuses a
+//! GUID that differs.
+
+pub mod guid;
 
 use std::io;
 use std::sync::{Arc, OnceLock};
 
 use quick_xml::Writer;
-use sha2::{Digest, Sha256};
 
 use crate::model::LogCategory;
 use crate::model::layout::{Layout, Variable};
@@ -244,20 +245,9 @@ impl Description {
     }
 
     /// The GUID of `layout`'s description, without rendering the XML that carries it (all
-    /// fmi2Instantiate needs to check a scene).
+    /// fmi2Instantiate needs to check a scene): [`guid::guid_of`].
     pub fn guid_of(layout: &Layout) -> String {
-        let unsigned = render(layout, "").expect("writing to memory cannot fail");
-        // The description holds every variable and start value, but not the scene's fixed
-        // choices that declare no variable (the drag law, a buoyancy without a switch, the
-        // pressure gradient beside added mass): they are hashed too, so that a scene.toml
-        // edited after packaging gets another GUID and is refused at fmi2Instantiate.
-        let mut hasher = Sha256::new();
-        hasher.update(unsigned.as_bytes());
-        hasher.update(b"\0");
-        hasher.update(layout.physics().as_bytes());
-        let digest = hasher.finalize();
-        let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
-        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+        guid::guid_of(layout)
     }
 }
 

@@ -1,0 +1,91 @@
+//! Where a run starts: the start values, and the particle or the cloud they put in place.
+
+use crate::decimal::Decimal;
+use crate::solver::State;
+
+use super::super::body::Body;
+use super::super::cloud::{Cloud, Draw};
+use super::super::layout::Quantity;
+use super::super::lifecycle::States;
+use super::{CallResult, Failure, Instance};
+
+impl Instance {
+    pub(super) fn restore_start(&mut self) {
+        self.values = self.layout.variables.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+        self.state = States::INSTANTIATED;
+        self.start_time = 0.0;
+        self.time = 0.0;
+        self.stop_time = None;
+        self.master_tolerance = None;
+        self.solver = self.configured_integrator();
+        self.input_derivatives = [None; 3];
+        // The scene's start values draw a valid cloud (the layout checked them), so this cannot
+        // fail; a master's values are checked when it reads or initializes.
+        let _ = self.load_initial_state();
+    }
+
+    /// Puts the particle at its initial position and velocity.
+    pub(super) fn load_initial_state(&mut self) -> CallResult<()> {
+        self.steps = 0;
+        self.loaded_from = None;
+        self.body = if self.layout.cloud.is_some() {
+            Body::Cloud(Box::new(self.draw_cloud()?))
+        } else {
+            Body::Particle(State {
+                position: self.vector(Quantity::InitialPosition).expect("a one-particle scene has an initial position"),
+                velocity: self.vector(Quantity::InitialVelocity).expect("a one-particle scene has an initial velocity"),
+            })
+        };
+        self.loaded_from = Some(self.values.clone());
+        Ok(())
+    }
+
+    /// The cloud the parameters describe now, at its start.
+    fn draw_cloud(&self) -> CallResult<Cloud> {
+        let scene = self.layout.cloud.as_ref().expect("a cloud scene");
+        let pair = |one: Quantity, median: Quantity, spread: Quantity, min: Quantity, max: Quantity| {
+            let get = |q| self.quantity(q, 0);
+            get(one)
+                .map(|v| [v, 0.0])
+                .or_else(|| Some([get(median)?, get(spread)?]))
+                .or_else(|| Some([get(min)?, get(max)?]))
+        };
+        let radius = pair(
+            Quantity::CloudRadius,
+            Quantity::CloudRadiusMedian,
+            Quantity::CloudRadiusSpread,
+            Quantity::CloudRadiusMin,
+            Quantity::CloudRadiusMax,
+        );
+        let density = pair(
+            Quantity::CloudDensity,
+            Quantity::CloudDensityMedian,
+            Quantity::CloudDensitySpread,
+            Quantity::CloudDensityMin,
+            Quantity::CloudDensityMax,
+        );
+        for (name, spec, values) in
+            [("cloud.radius", &scene.radius, radius), ("cloud.density", &scene.density, density)]
+        {
+            if let (crate::scene::ScalarSpec::Uniform { .. }, Some([lo, hi])) = (spec, values)
+                && lo > hi
+            {
+                return Err(Failure::error(format!(
+                    "{name}.min = {} exceeds {name}.max = {}",
+                    Decimal(lo),
+                    Decimal(hi)
+                )));
+            }
+        }
+        let vector = |q: Quantity| self.vector(q).map(Into::into);
+        let draw = Draw {
+            scene,
+            parcel_size: self.required(Quantity::CloudParcelSize),
+            radius: radius.unwrap_or_default(),
+            density: density.unwrap_or_default(),
+            initial_position: vector(Quantity::CloudInitialPosition),
+            initial_velocity: vector(Quantity::CloudInitialVelocity),
+        };
+        Cloud::draw(&draw).map_err(|e| Failure::error(format!("parcel {}: {}", e.parcel + 1, e.message)))
+    }
+}

@@ -1,0 +1,162 @@
+//! fmi2DoStep: a communication step of the particle, or of every parcel of the cloud.
+
+use std::sync::Arc;
+
+use crate::decimal::{Decimal, Decimals};
+use crate::solver::{Method, SolveError};
+
+use super::super::body::Body;
+use super::super::layout::Quantity;
+use super::super::lifecycle::States;
+use super::super::logging::LogCategory;
+use super::super::variables::Causality;
+#[cfg(feature = "fault-injection")]
+use super::INJECTED_FAULT_STEP;
+use super::{CallResult, Failure, Instance, Status, TIME_TOLERANCE};
+
+impl Instance {
+    /// fmi2DoStep: advances from `t` (which must be the FMU's time) by `h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        #[cfg(feature = "fault-injection")]
+        if h == INJECTED_FAULT_STEP {
+            panic!("injected fault at t = {t}");
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Failure::error(format!(
+                "communicationStepSize = {} s must be a finite number > 0",
+                Decimal(h)
+            )));
+        }
+        let slack = TIME_TOLERANCE * self.time.abs().max(h);
+        // Written so that a NaN communication point fails the test too.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !((t - self.time).abs() <= slack) {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {} s is not the FMU's current time {} s",
+                Decimal(t),
+                Decimal(self.time)
+            )));
+        }
+        if let Some(stop) = self.stop_time
+            && t + h > stop + TIME_TOLERANCE * stop.abs().max(h)
+        {
+            return Err(Failure::error(format!(
+                "the step from {} s by {} s ends after stopTime = {} s",
+                Decimal(t),
+                Decimal(h),
+                Decimal(stop)
+            )));
+        }
+        for (vr, var) in self.layout.variables.iter().enumerate() {
+            if var.causality == Causality::Input {
+                self.check_value(var, self.values[vr])?;
+            }
+        }
+        let motion = match &self.body {
+            Body::Particle(motion) => *motion,
+            Body::Cloud(_) => return self.step_cloud(t, h),
+        };
+        let problem = self.problem();
+        let mut solver = self.solver;
+        let (next, stats) = match solver.advance(&problem, &motion, h) {
+            Ok(done) => done,
+            Err(e @ SolveError::Unstable { .. }) => {
+                // The step cannot be made as asked; the state stays at t, where the master can
+                // read fmi2LastSuccessfulTime and decide.
+                self.state = States::STEP_FAILED;
+                self.log(Status::Discard, LogCategory::StatusDiscard, || {
+                    format!("fmi2DoStep: step from t = {} s discarded: {e}", Decimal(t))
+                });
+                return Ok(Status::Discard);
+            }
+            Err(e) => return Err(Failure::error(format!("integration from t = {} s failed: {e}", Decimal(t)))),
+        };
+        // The fluid velocity input as the FMU extrapolated it to the end of the step: checked
+        // before anything is kept, so that an overflow is this call's error, not the next one's.
+        let fluid_end = problem.fluid_velocity_at(h);
+        if !fluid_end.iter().all(|c| c.is_finite()) {
+            return Err(Failure::error(format!(
+                "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
+                Decimal(t + h),
+                Decimals(problem.fluid_velocity.as_slice()),
+                Decimals(problem.fluid_acceleration.as_slice())
+            )));
+        }
+        self.solver = solver;
+        self.body = Body::Particle(next);
+        self.steps = stats.accepted;
+        let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
+        self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
+        self.time = t + h;
+        self.log(Status::Ok, LogCategory::Solver, || {
+            format!(
+                "t = {} s, {}: {} steps accepted, {} rejected, {} drag evaluations, next step {}",
+                Decimal(self.time),
+                self.method().name(),
+                stats.accepted,
+                stats.rejected,
+                stats.drag_evaluations,
+                self.solver.next_step().map_or_else(|| "fixed".to_string(), |h| format!("{} s", Decimal(h)))
+            )
+        });
+        Ok(Status::Ok)
+    }
+
+    /// fmi2DoStep of a cloud scene, the step's arguments checked: every parcel by its own
+    /// integrator (see [`super::cloud`]).
+    fn step_cloud(&mut self, t: f64, h: f64) -> CallResult {
+        let fluid = self.fluid();
+        let a_f = self.fluid_acceleration();
+        let fluid_end = fluid.velocity + a_f * h;
+        if !fluid_end.iter().all(|c| c.is_finite()) {
+            return Err(Failure::error(format!(
+                "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
+                Decimal(t + h),
+                Decimals(fluid.velocity.as_slice()),
+                Decimals(a_f.as_slice())
+            )));
+        }
+        let forces = self.forces();
+        let layout = Arc::clone(&self.layout);
+        let domain = layout.cloud.as_ref().and_then(|c| c.domain.as_ref());
+        let template = self.solver;
+        let start = self.start_time;
+        let threads = self.threads();
+        let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
+        let advanced = self
+            .workers
+            .run(threads, |pool| cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start), pool));
+        match advanced {
+            Ok(()) => {}
+            Err((parcel, e @ SolveError::Unstable { .. })) => {
+                self.state = States::STEP_FAILED;
+                self.log(Status::Discard, LogCategory::StatusDiscard, || {
+                    format!("fmi2DoStep: step from t = {} s discarded: parcel {}: {e}", Decimal(t), parcel + 1)
+                });
+                return Ok(Status::Discard);
+            }
+            Err((parcel, e)) => {
+                return Err(Failure::error(format!(
+                    "integration from t = {} s failed for parcel {}: {e}",
+                    Decimal(t),
+                    parcel + 1
+                )));
+            }
+        }
+        let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
+        self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
+        self.time = t + h;
+        self.log(Status::Ok, LogCategory::Solver, || {
+            let Body::Cloud(cloud) = &self.body else { unreachable!("a cloud scene's body is its cloud") };
+            format!(
+                "t = {} s, {}: {} steps over {} parcels ({} escaped)",
+                Decimal(self.time),
+                self.method().name(),
+                cloud.steps,
+                cloud.active,
+                cloud.escaped.count
+            )
+        });
+        Ok(Status::Ok)
+    }
+}

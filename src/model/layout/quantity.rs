@@ -1,0 +1,226 @@
+//! The quantities a variable can hold: one table ([`quantities!`]) from which the enum, the
+//! list of all of them, their component counts and whether (and how) the FMU computes them are
+//! derived, so that none of these can fall out of step with another.
+
+use crate::scene::Face;
+
+/// Declares [`Quantity`] from one table. Each row is the quantity's doc, its name, its number of
+/// components (3 for a vector, 1 for a scalar) and how the FMU computes it: a [`Computed`] for
+/// an output, `None` for an input or a parameter (the instance holds the value last set).
+macro_rules! quantities {
+    ($($(#[$doc:meta])* $name:ident: $components:literal, $computed:expr;)*) => {
+        /// What a variable holds. Vector quantities have three components (x, y, z).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Quantity {
+            $($(#[$doc])* $name,)*
+        }
+
+        impl Quantity {
+            /// Every quantity, in table order (a quantity's [`Quantity::index`] is its position).
+            pub const ALL: [Quantity; [$(Quantity::$name),*].len()] = [$(Quantity::$name),*];
+
+            /// How the quantity is computed, for an output; `None` for an input or a parameter.
+            /// Every dispatch on outputs goes through this, so a new quantity says in its row what
+            /// it is.
+            pub const fn computed(self) -> Option<Computed> {
+                match self {
+                    $(Quantity::$name => $computed,)*
+                }
+            }
+
+            /// Number of components: 3 for vectors, 1 for scalars.
+            pub const fn components(self) -> usize {
+                match self {
+                    $(Quantity::$name => $components,)*
+                }
+            }
+        }
+    };
+}
+
+quantities! {
+    /// Input: fluid velocity u_f \[m/s\].
+    FluidVelocity: 3, None;
+    /// Input: fluid density ρf \[kg/m³\].
+    FluidDensity: 1, None;
+    /// Input: fluid viscosity μf \[Pa·s\].
+    FluidViscosity: 1, None;
+    /// Input: fluid acceleration Du_f/Dt \[m/s²\] (scenes with pressure gradient or added mass).
+    FluidAcceleration: 3, None;
+    /// Parameter: particle radius r \[m\].
+    ParticleRadius: 1, None;
+    /// Parameter: particle density ρp \[kg/m³\].
+    ParticleDensity: 1, None;
+    /// Parameter: position at the start time \[m\].
+    InitialPosition: 3, None;
+    /// Parameter: velocity at the start time \[m/s\].
+    InitialVelocity: 3, None;
+    /// Parameter: whether gravity acts (a switchable gravity).
+    GravityEnabled: 1, None;
+    /// Parameter: gravitational acceleration g \[m/s²\].
+    Gravity: 3, None;
+    /// Parameter: whether buoyancy acts (a switchable buoyancy).
+    BuoyancyEnabled: 1, None;
+    /// Parameter: added-mass coefficient C_vm \[1\].
+    AddedMassCoefficient: 1, None;
+    /// Parameter: mean free path λ of the slip correction \[m\].
+    MeanFreePath: 1, None;
+    /// Parameter: the integration method (enumeration `SolverMethod`).
+    SolverMethod: 1, None;
+    /// Parameter: relative tolerance of the error-controlled methods.
+    SolverTolerance: 1, None;
+    /// Parameter: internal step of the fixed-step methods \[s\].
+    SolverStep: 1, None;
+    /// Output: particle position \[m\].
+    Position: 3, Some(Computed::Position);
+    /// Output: particle velocity \[m/s\].
+    Velocity: 3, Some(Computed::Velocity);
+    /// Output: drag force on the particle \[N\].
+    DragForce: 3, Some(Computed::DragForce);
+    /// Output: particle Reynolds number.
+    Reynolds: 1, Some(Computed::Reynolds);
+    /// Output: internal steps of the last communication step (over the whole cloud in a cloud
+    /// scene).
+    SolverSteps: 1, Some(Computed::SolverSteps);
+    /// Parameter: real particles per parcel \[1\].
+    CloudParcelSize: 1, None;
+    /// Parameter: the one radius of every parcel \[m\].
+    CloudRadius: 1, None;
+    /// Parameter: median of the log-normal radius \[m\].
+    CloudRadiusMedian: 1, None;
+    /// Parameter: geometric standard deviation of the log-normal radius \[1\].
+    CloudRadiusSpread: 1, None;
+    /// Parameter: lower bound of the uniform radius \[m\].
+    CloudRadiusMin: 1, None;
+    /// Parameter: upper bound of the uniform radius \[m\].
+    CloudRadiusMax: 1, None;
+    /// Parameter: the one density of every parcel \[kg/m³\].
+    CloudDensity: 1, None;
+    /// Parameter: median of the log-normal density \[kg/m³\].
+    CloudDensityMedian: 1, None;
+    /// Parameter: geometric standard deviation of the log-normal density \[1\].
+    CloudDensitySpread: 1, None;
+    /// Parameter: lower bound of the uniform density \[kg/m³\].
+    CloudDensityMin: 1, None;
+    /// Parameter: upper bound of the uniform density \[kg/m³\].
+    CloudDensityMax: 1, None;
+    /// Parameter: the one initial position of every parcel \[m\].
+    CloudInitialPosition: 3, None;
+    /// Parameter: the one initial velocity of every parcel \[m/s\].
+    CloudInitialVelocity: 3, None;
+    /// Parameter: threads of the instance's own pool for a cloud's step and sums (0: one per core).
+    CloudThreads: 1, None;
+    /// Calculated parameter, per parcel: its radius \[m\].
+    ParcelRadius: 1, Some(Computed::ParcelRadius);
+    /// Calculated parameter, per parcel: its density \[kg/m³\].
+    ParcelDensity: 1, Some(Computed::ParcelDensity);
+    /// Output, per parcel: position \[m\].
+    ParcelPosition: 3, Some(Computed::ParcelPosition);
+    /// Output, per parcel: velocity \[m/s\].
+    ParcelVelocity: 3, Some(Computed::ParcelVelocity);
+    /// Output, per parcel: drag force on one of its particles \[N\].
+    ParcelDragForce: 3, Some(Computed::ParcelDragForce);
+    /// Output, per parcel: Reynolds number.
+    ParcelReynolds: 1, Some(Computed::ParcelReynolds);
+    /// Output: parcels in the cloud (not escaped).
+    CloudCount: 1, Some(Computed::CloudCount);
+    /// Output: mass of the real particles in the cloud \[kg\].
+    CloudMass: 1, Some(Computed::CloudMass);
+    /// Output: mass-weighted mean position \[m\].
+    CloudMeanPosition: 3, Some(Computed::CloudMeanPosition);
+    /// Output: mass-weighted mean velocity \[m/s\].
+    CloudMeanVelocity: 3, Some(Computed::CloudMeanVelocity);
+    /// Output: the largest parcel Reynolds number.
+    CloudMaxReynolds: 1, Some(Computed::CloudMaxReynolds);
+    /// Output: the force of the cloud on the fluid \[N\].
+    CloudForceOnFluid: 3, Some(Computed::CloudForceOnFluid);
+    /// Output: Σ parcel_size·k·(1 + α) \[kg/s\], the drag's implicit coefficient.
+    CloudForceCoefficient: 1, Some(Computed::CloudForceCoefficient);
+    /// Output: parcels that left the domain.
+    CloudEscapedCount: 1, Some(Computed::CloudEscapedCount);
+    /// Output: mass that left the domain \[kg\].
+    CloudEscapedMass: 1, Some(Computed::CloudEscapedMass);
+    /// Output: mass that left through the west face (x = min) \[kg\].
+    EscapedWest: 1, Some(Computed::EscapedThrough(Face::West));
+    /// Output: mass that left through the east face (x = max) \[kg\].
+    EscapedEast: 1, Some(Computed::EscapedThrough(Face::East));
+    /// Output: mass that left through the south face (y = min) \[kg\].
+    EscapedSouth: 1, Some(Computed::EscapedThrough(Face::South));
+    /// Output: mass that left through the north face (y = max) \[kg\].
+    EscapedNorth: 1, Some(Computed::EscapedThrough(Face::North));
+    /// Output: mass that left through the bottom face (z = min) \[kg\].
+    EscapedBottom: 1, Some(Computed::EscapedThrough(Face::Bottom));
+    /// Output: mass that left through the top face (z = max) \[kg\].
+    EscapedTop: 1, Some(Computed::EscapedThrough(Face::Top));
+    /// Output: mass-weighted mean residence time of the escaped mass \[s\].
+    CloudMeanResidenceTime: 1, Some(Computed::CloudMeanResidenceTime);
+}
+
+/// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
+/// quantity is an input or a parameter and holds the value last set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Computed {
+    /// [`Quantity::Position`].
+    Position,
+    /// [`Quantity::Velocity`].
+    Velocity,
+    /// [`Quantity::DragForce`].
+    DragForce,
+    /// [`Quantity::Reynolds`].
+    Reynolds,
+    /// [`Quantity::SolverSteps`].
+    SolverSteps,
+    /// [`Quantity::ParcelRadius`].
+    ParcelRadius,
+    /// [`Quantity::ParcelDensity`].
+    ParcelDensity,
+    /// [`Quantity::ParcelPosition`].
+    ParcelPosition,
+    /// [`Quantity::ParcelVelocity`].
+    ParcelVelocity,
+    /// [`Quantity::ParcelDragForce`].
+    ParcelDragForce,
+    /// [`Quantity::ParcelReynolds`].
+    ParcelReynolds,
+    /// [`Quantity::CloudCount`].
+    CloudCount,
+    /// [`Quantity::CloudMass`].
+    CloudMass,
+    /// [`Quantity::CloudMeanPosition`].
+    CloudMeanPosition,
+    /// [`Quantity::CloudMeanVelocity`].
+    CloudMeanVelocity,
+    /// [`Quantity::CloudMaxReynolds`].
+    CloudMaxReynolds,
+    /// [`Quantity::CloudForceOnFluid`].
+    CloudForceOnFluid,
+    /// [`Quantity::CloudForceCoefficient`].
+    CloudForceCoefficient,
+    /// [`Quantity::CloudEscapedCount`].
+    CloudEscapedCount,
+    /// [`Quantity::CloudEscapedMass`].
+    CloudEscapedMass,
+    /// The `Escaped*` quantities: the mass that left through one face.
+    EscapedThrough(Face),
+    /// [`Quantity::CloudMeanResidenceTime`].
+    CloudMeanResidenceTime,
+}
+
+impl Quantity {
+    /// The escaped-mass output of `face`.
+    pub const fn escaped_through(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::EscapedWest,
+            Face::East => Quantity::EscapedEast,
+            Face::South => Quantity::EscapedSouth,
+            Face::North => Quantity::EscapedNorth,
+            Face::Bottom => Quantity::EscapedBottom,
+            Face::Top => Quantity::EscapedTop,
+        }
+    }
+
+    /// The quantity's position in [`Quantity::ALL`] (declaration order, which a test holds).
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+}

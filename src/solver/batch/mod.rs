@@ -1,0 +1,276 @@
+//! Exponential Euler for a cloud of particles: many particles of one fluid, vectorised across
+//! particles, with the instruction set chosen at run time.
+//!
+//! Per particle it computes what [`FixedStep`] computes for [`Scheme::ExponentialEuler`], step by
+//! step and operation by operation (the slip dropping of [`Problem::without_negligible_slip`],
+//! the fast path of [`crate::physics::safe_norm`], the drag law, the φ-functions of
+//! [`super::phi`] with the same series lengths), for groups of 32 particles at a time (8 for a
+//! short tail), as the lanes of vectorised loops. The only operations that differ are the
+//! transcendental ones: `powf` and `exp_m1` come from [`super::lanes`] (within 1 ulp of std's),
+//! so a particle's trajectory agrees with the scalar one to rounding, not to the bit (with the
+//! Stokes law, whose series branch has no transcendental function, it usually agrees to the bit).
+//!
+//! One generic body is compiled three times: for AVX-512, for AVX2 and for baseline x86-64. The
+//! packaged FMU is built for baseline x86-64 and must load on any x86-64 machine, so the choice is
+//! made once at run time ([`instruction_set`]). Since the lane code uses only correctly rounded
+//! IEEE operations and bit operations (no fused multiply-add: LLVM never contracts without
+//! fast-math), every variant gives the same bits.
+//!
+//! Lanes the vector path does not reproduce faithfully are recomputed with the scalar method from
+//! their start state: a slip whose sum of squares is outside the norm's fast path (1e-290, 1e290)
+//! and not zero, and any non-finite result. The scalar method then also gives the error, if any.
+
+mod isa;
+mod kernel;
+
+use super::adaptive::MAX_STEPS;
+use super::{FixedStep, Method, Problem, Scheme, SolveError, State};
+use crate::physics::{DragLaw, DragModel, Vec3};
+use isa::{Isa, detected, run};
+use kernel::{Capped, Pass, SchillerNaumann, Stokes, WIDTH};
+
+/// The per-particle constants of one communication step, structure of arrays; every slice has the
+/// batch length.
+#[derive(Clone, Copy, Debug)]
+pub struct BatchProblem<'a> {
+    /// The drag law, the same for every particle.
+    pub law: DragLaw,
+    /// [`DragModel::stokes_coefficient`] of each particle \[kg/s\].
+    pub stokes_coefficient: &'a [f64],
+    /// [`DragModel::reynolds_per_speed`] of each particle \[s/m\].
+    pub reynolds_per_speed: &'a [f64],
+    /// [`DragModel::inverse_mass`] of each particle \[1/kg\].
+    pub inverse_mass: &'a [f64],
+    /// [`Problem::forcing`] of each particle, per component \[m/s²\].
+    pub forcing: [&'a [f64]; 3],
+    /// [`Problem::fluid_velocity`], the same for every particle \[m/s\].
+    pub fluid_velocity: [f64; 3],
+    /// [`Problem::fluid_acceleration`], the same for every particle \[m/s²\].
+    pub fluid_acceleration: [f64; 3],
+}
+
+/// The particles' motion, advanced in place.
+#[derive(Debug)]
+pub struct BatchState<'a> {
+    /// Positions, per component \[m\].
+    pub position: [&'a mut [f64]; 3],
+    /// Velocities, per component \[m/s\].
+    pub velocity: [&'a mut [f64]; 3],
+}
+
+/// Advances every particle over `interval` with exponential Euler, internal step `step` (`None`:
+/// one step per interval), taking exactly the steps [`FixedStep::advance`] takes for
+/// [`Scheme::ExponentialEuler`] (the same h values, the same landing on the end point).
+///
+/// Returns the internal steps each particle took (the same for all: the sequence depends only on
+/// `interval` and `step`). On an error, returns the lowest index of a particle whose scalar
+/// integration fails, with that error, and leaves every particle's state as it was. A step
+/// sequence longer than [`MAX_STEPS`] fails for every particle; then the error is the first
+/// particle's, or [`SolveError::TooManySteps`] with index 0 for an empty batch.
+///
+/// # Panics
+///
+/// If the slices of `problem` and `state` do not all have the same length.
+pub fn exponential_euler(
+    problem: &BatchProblem,
+    state: BatchState,
+    interval: f64,
+    step: Option<f64>,
+) -> Result<u64, (usize, SolveError)> {
+    exponential_euler_in(problem, state, interval, step, &mut Buffers::default())
+}
+
+/// [`exponential_euler`] with its working memory in `buffers`, kept by a caller that steps
+/// again (a cloud, every doStep) so that a step allocates nothing once the buffers have grown.
+pub fn exponential_euler_in(
+    problem: &BatchProblem,
+    state: BatchState,
+    interval: f64,
+    step: Option<f64>,
+    buffers: &mut Buffers,
+) -> Result<u64, (usize, SolveError)> {
+    exponential_euler_on(detected(), problem, state, interval, step, buffers)
+}
+
+/// The working memory of [`exponential_euler_in`]: the start states, for the rare failing
+/// fallback, and the particles that need it.
+#[derive(Clone, Debug, Default)]
+pub struct Buffers {
+    backup: Vec<f64>,
+    fallback: Vec<usize>,
+}
+
+/// The instruction set the kernel dispatches to on this machine: `"avx512"`, `"avx2"` or
+/// `"x86-64 baseline"`, or the architecture's name elsewhere.
+pub fn instruction_set() -> &'static str {
+    detected().name()
+}
+
+/// [`exponential_euler`] with the variant `isa`, which this machine must support.
+fn exponential_euler_on(
+    isa: Isa,
+    problem: &BatchProblem,
+    mut state: BatchState,
+    interval: f64,
+    step: Option<f64>,
+    buffers: &mut Buffers,
+) -> Result<u64, (usize, SolveError)> {
+    let n = problem.stokes_coefficient.len();
+    let lengths = [
+        problem.reynolds_per_speed.len(),
+        problem.inverse_mass.len(),
+        problem.forcing[0].len(),
+        problem.forcing[1].len(),
+        problem.forcing[2].len(),
+        state.position[0].len(),
+        state.position[1].len(),
+        state.position[2].len(),
+        state.velocity[0].len(),
+        state.velocity[1].len(),
+        state.velocity[2].len(),
+    ];
+    assert!(lengths.iter().all(|&l| l == n), "batch slices of different lengths: {n} and {lengths:?}");
+    let steps = match count_steps(interval, step) {
+        Ok(0) => return Ok(0),
+        Ok(steps) => steps,
+        // Every particle fails; the scalar method says how the first one does (it may become
+        // non-finite before the limit).
+        Err(time) if n == 0 => return Err((0, SolveError::TooManySteps { time, limit: MAX_STEPS })),
+        Err(_) => {
+            let error = scalar_advance(problem, &state, 0, interval, step).expect_err("the same steps, too many");
+            return Err((0, error));
+        }
+    };
+    // The start state of every particle, for the rare failing fallback, copied as the vector
+    // pass loads each group, into the caller's buffers (not thread-local ones: their destructor
+    // would add TLS-destructor machinery to an FMU built for glibc 2.17).
+    let Buffers { backup, fallback } = buffers;
+    backup.clear();
+    backup.reserve(6 * n);
+    fallback.clear();
+    let pass = Pass { problem, interval, step };
+    match problem.law {
+        DragLaw::SchillerNaumann => run::<SchillerNaumann>(isa, &pass, &mut state, backup, fallback),
+        DragLaw::Stokes => run::<Stokes>(isa, &pass, &mut state, backup, fallback),
+        DragLaw::SchillerNaumannCapped => run::<Capped>(isa, &pass, &mut state, backup, fallback),
+    }
+    let mut result = Ok(steps);
+    for &i in fallback.iter() {
+        match scalar_advance(problem, &state, i, interval, step) {
+            Ok(end) => store_particle(&mut state, i, &end),
+            Err(error) => {
+                restore(&mut state, backup);
+                result = Err((i, error));
+                break;
+            }
+        }
+    }
+    result
+}
+
+/// The internal steps (s, h) of one interval, as [`FixedStep::advance`] takes them without
+/// stability limit: the fixed step or the remainder, whichever is shorter, and the remainder
+/// whenever the step reaches to within 1e-9 of it.
+#[derive(Clone, Copy, Debug)]
+struct Steps {
+    interval: f64,
+    step: Option<f64>,
+    s: f64,
+    taken: u64,
+}
+
+impl Steps {
+    fn new(interval: f64, step: Option<f64>) -> Self {
+        Steps { interval, step, s: 0.0, taken: 0 }
+    }
+}
+
+impl Iterator for Steps {
+    type Item = (f64, f64);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<(f64, f64)> {
+        // FixedStep::advance loops while s < interval: a NaN interval takes no step.
+        if self.s.partial_cmp(&self.interval) != Some(std::cmp::Ordering::Less) {
+            return None;
+        }
+        let s = self.s;
+        let remaining = self.interval - s;
+        let (h, last) = super::fixed_step::landing(self.step.unwrap_or(remaining).min(remaining), remaining);
+        self.s = if last { self.interval } else { s + h };
+        self.taken += 1;
+        Some((s, h))
+    }
+}
+
+/// The number of internal steps of an interval, or the local time at which
+/// [`FixedStep::advance`] gives up with [`SolveError::TooManySteps`].
+fn count_steps(interval: f64, step: Option<f64>) -> Result<u64, f64> {
+    let mut steps = Steps::new(interval, step);
+    while steps.next().is_some() {
+        if steps.taken >= MAX_STEPS {
+            return Err(steps.s);
+        }
+    }
+    Ok(steps.taken)
+}
+
+/// Particle `i` as a scalar [`Problem`].
+fn scalar_problem(p: &BatchProblem, i: usize) -> Problem {
+    Problem {
+        drag: DragModel {
+            law: p.law,
+            stokes_coefficient: p.stokes_coefficient[i],
+            reynolds_per_speed: p.reynolds_per_speed[i],
+            inverse_mass: p.inverse_mass[i],
+        },
+        forcing: Vec3::new(p.forcing[0][i], p.forcing[1][i], p.forcing[2][i]),
+        fluid_velocity: Vec3::from(p.fluid_velocity),
+        fluid_acceleration: Vec3::from(p.fluid_acceleration),
+    }
+}
+
+/// Particle `i` of `state`.
+fn load_state(state: &BatchState, i: usize) -> State {
+    State {
+        position: Vec3::new(state.position[0][i], state.position[1][i], state.position[2][i]),
+        velocity: Vec3::new(state.velocity[0][i], state.velocity[1][i], state.velocity[2][i]),
+    }
+}
+
+/// Particle `i` advanced by the scalar method, from its state in `state`.
+fn scalar_advance(
+    p: &BatchProblem,
+    state: &BatchState,
+    i: usize,
+    interval: f64,
+    step: Option<f64>,
+) -> Result<State, SolveError> {
+    let mut method = FixedStep::new(Scheme::ExponentialEuler, step);
+    method.advance(&scalar_problem(p, i), &load_state(state, i), interval).map(|(end, _)| end)
+}
+
+/// Writes `s` as particle `i`.
+fn store_particle(state: &mut BatchState, i: usize, s: &State) {
+    for k in 0..3 {
+        state.position[k][i] = s.position[k];
+        state.velocity[k][i] = s.velocity[k];
+    }
+}
+
+/// Puts back the start states that [`vector_pass`] wrote to `backup`.
+fn restore(state: &mut BatchState, backup: &[f64]) {
+    let n = state.position[0].len();
+    let mut at = 0;
+    for base in (0..n).step_by(WIDTH) {
+        // The groups of `vector_pass`: WIDTH particles but for the last, component by component.
+        let len = WIDTH.min(n - base);
+        for slice in state.position.iter_mut().chain(state.velocity.iter_mut()) {
+            slice[base..base + len].copy_from_slice(&backup[at..at + len]);
+            at += len;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;
