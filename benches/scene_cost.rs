@@ -38,6 +38,9 @@ use std::path::PathBuf;
 use std::ptr::null_mut;
 use std::time::Instant;
 
+#[path = "support/fmi_loop.rs"]
+mod fmi_loop;
+
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::fmi2::*;
@@ -46,6 +49,8 @@ use particle_drag_fmu::model::variables::{BaseType, Causality};
 use particle_drag_fmu::physics::{DragLaw, Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::scene::Scene;
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, State};
+
+use fmi_loop::{ok, timed_run};
 
 /// Communication step \[s\].
 const STEP: f64 = 0.01;
@@ -165,11 +170,6 @@ fn solver_case(scene: &Scene, switches_on: bool) -> SolverCase {
     }
 }
 
-/// Asserts fmi2OK.
-fn ok(status: fmi2Status, what: &str) {
-    assert_eq!(status, fmi2Status_fmi2OK, "{what}");
-}
-
 /// An instance of a scene's FMU through the in-process C functions, freed (with its resource
 /// folder) on drop.
 struct SceneFmu {
@@ -235,22 +235,16 @@ impl SceneFmu {
     fn run(&self) -> (State, f64) {
         let c = self.c;
         let mut values = vec![0.0; self.outputs.len()];
+        let switch_on = |c| {
+            for vr in &self.switches {
+                // SAFETY: a live instance; one value.
+                ok(unsafe { fmi2SetBoolean(c, vr, 1, &(fmi2True as fmi2Boolean)) }, "switch on");
+            }
+        };
+        // SAFETY: a live instance; `values` has one slot per output.
+        let seconds = unsafe { timed_run(c, switch_on, STEPS_PER_RUN, STEP, &self.outputs, &mut values) };
         // SAFETY: a live instance; arrays of the lengths passed.
         unsafe {
-            ok(fmi2Reset(c), "fmi2Reset");
-            for vr in &self.switches {
-                ok(fmi2SetBoolean(c, vr, 1, &(fmi2True as fmi2Boolean)), "switch on");
-            }
-            ok(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment");
-            ok(fmi2EnterInitializationMode(c), "fmi2EnterInitializationMode");
-            ok(fmi2ExitInitializationMode(c), "fmi2ExitInitializationMode");
-            let start = Instant::now();
-            for k in 0..STEPS_PER_RUN {
-                ok(fmi2DoStep(c, k as f64 * STEP, STEP, 1), "fmi2DoStep");
-                ok(fmi2GetReal(c, self.outputs.as_ptr(), values.len(), values.as_mut_ptr()), "fmi2GetReal");
-                std::hint::black_box(&values);
-            }
-            let seconds = start.elapsed().as_secs_f64();
             let vector = |first: Option<fmi2ValueReference>| {
                 let mut v = Vec3::repeat(f64::NAN);
                 if let Some(first) = first {

@@ -22,9 +22,14 @@ use std::ffi::CString;
 use std::ptr::null;
 use std::time::Instant;
 
+#[path = "support/fmi_loop.rs"]
+mod fmi_loop;
+
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
 use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
+
+use fmi_loop::{ok, timed_run};
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, State};
 
 /// Standard gravity along −z \[m/s²\].
@@ -252,37 +257,21 @@ impl Drop for DefaultFmu {
     }
 }
 
-/// Asserts fmi2OK.
-fn ok(status: fmi2Status, what: &str) {
-    assert_eq!(status, fmi2Status_fmi2OK, "{what}");
-}
-
 /// Seconds of `runs` runs of `case` through the default FMU (the step loop only).
 fn fmu_runs(fmu: &DefaultFmu, case: &Case, runs: usize) -> f64 {
     assert!(!case.thrown, "the FMU cases use the default scene's start values");
     let c = fmu.c;
     let mut outputs = [0.0; VR_REAL_OUTPUTS.len()];
-    let mut seconds = 0.0;
-    for _ in 0..runs {
+    let configure = |c| {
+        let on = fmi2Boolean::from(case.gravity_and_buoyancy);
         // SAFETY: a live instance; arrays of the lengths passed.
         unsafe {
-            ok(fmi2Reset(c), "fmi2Reset");
-            let on = fmi2Boolean::from(case.gravity_and_buoyancy);
             ok(fmi2SetBoolean(c, [VR_GRAVITY_ENABLED, VR_BUOYANCY_ENABLED].as_ptr(), 2, [on, on].as_ptr()), "switches");
             ok(fmi2SetInteger(c, &VR_SOLVER_METHOD, 1, &(case.kind as fmi2Integer)), "solver.method");
-            ok(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment");
-            ok(fmi2EnterInitializationMode(c), "fmi2EnterInitializationMode");
-            ok(fmi2ExitInitializationMode(c), "fmi2ExitInitializationMode");
-            let start = Instant::now();
-            for k in 0..STEPS_PER_RUN {
-                ok(fmi2DoStep(c, k as f64 * STEP, STEP, 1), "fmi2DoStep");
-                ok(fmi2GetReal(c, VR_REAL_OUTPUTS.as_ptr(), outputs.len(), outputs.as_mut_ptr()), "fmi2GetReal");
-                std::hint::black_box(&outputs);
-            }
-            seconds += start.elapsed().as_secs_f64();
         }
-    }
-    seconds
+    };
+    // SAFETY: a live instance; `outputs` has one slot per output.
+    (0..runs).map(|_| unsafe { timed_run(c, configure, STEPS_PER_RUN, STEP, &VR_REAL_OUTPUTS, &mut outputs) }).sum()
 }
 
 /// The median of `values` (sorted in place).

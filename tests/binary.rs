@@ -8,43 +8,10 @@ use std::io::Read;
 use std::path::PathBuf;
 use std::process::Command;
 
-/// The 34 functions of the FMI 2.0 Co-Simulation API (fmi2Functions.h, common and CS parts).
-const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+// The 34 functions of the FMI 2.0 Co-Simulation API (fmi2Functions.h, common and CS parts), as
+// the library lists them for its packager; `src/fmi2/mod.rs` checks each one's signature against
+// the standard header's typedef at compile time.
+use particle_drag_fmu::fmi2::EXPORTED;
 
 /// The only libraries the FMU may need at run time.
 const ALLOWED_NEEDED: [&str; 6] =
@@ -114,7 +81,7 @@ fn exports_exactly_the_34_fmi2_functions() {
         .filter_map(|l| l.split_whitespace().last().map(str::to_string))
         .collect();
     exported.sort();
-    let mut want: Vec<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    let mut want: Vec<String> = EXPORTED.iter().map(|s| s.to_string()).collect();
     want.sort();
     assert_eq!(exported, want);
     // No exported data objects either.

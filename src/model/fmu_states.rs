@@ -35,8 +35,10 @@ impl HeldState {
 impl Instance {
     /// The instance's future as plain values.
     pub fn snapshot(&self) -> Snapshot {
-        // A cloud scene's snapshot keeps the (unused) particle motion at zero, as the format has it.
+        // A cloud scene's snapshot keeps the (unused) particle motion at zero, as the format has it;
+        // so does a snapshot from before the body is loaded, which has no cloud either.
         let (particle, cloud) = match &self.body {
+            Body::Unloaded => (State { position: Vec3::zeros(), velocity: Vec3::zeros() }, None),
             Body::Particle(motion) => (*motion, None),
             Body::Cloud(cloud) => {
                 (State { position: Vec3::zeros(), velocity: Vec3::zeros() }, Some(Cloud::clone(cloud)))
@@ -112,6 +114,8 @@ impl Instance {
                 }
             }
             (Some(_), None) => return bad("a cloud, but the scene has none".into()),
+            // Before initialization is over the cloud is drawn again from the values anyway.
+            (None, Some(_)) if loads_again(state) => {}
             (None, Some(_)) => return bad("no cloud, but the scene has one".into()),
         }
         if let Some(a) = s.solver_carried_acceleration {
@@ -136,6 +140,7 @@ impl Instance {
         self.state = self.check_snapshot(s)?;
         self.values.clone_from(&s.values);
         self.body = match &s.cloud {
+            _ if loads_again(self.state) => Body::Unloaded,
             None => Body::Particle(State { position: Vec3::from(s.position), velocity: Vec3::from(s.velocity) }),
             Some(cloud) => Body::Cloud(Box::new(cloud.clone())),
         };
@@ -203,6 +208,13 @@ impl Instance {
         self.check_snapshot(&s)?;
         self.store_state(existing, s)
     }
+}
+
+/// Whether an instance in life-cycle state `state` loads its body from the values before it next
+/// uses it: up to the end of initialization (the first read of an output, or
+/// fmi2ExitInitializationMode, loads it), so a state of then restores with none.
+fn loads_again(state: States) -> bool {
+    state == States::INSTANTIATED || state == States::INITIALIZATION_MODE
 }
 
 /// The failure for a handle the instance does not hold.

@@ -124,6 +124,9 @@ impl Instance {
                     let rates = single.get_or_insert_with(|| Rates::of(&self.problem(), motion.velocity));
                     particle_rate(rates, computed, c)
                 }
+                (Body::Unloaded, Some(_)) => {
+                    unreachable!("output derivatives are read after initialization, which loads the body")
+                }
                 (Body::Cloud(cloud), Some(computed)) => {
                     self.cloud_rate(cloud, computed, c, entry.parcel, &mut aggregates)
                 }

@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 use crate::decimal::Decimal;
 use crate::physics::{Fluid, Forces, Particle, Vec3};
-use crate::solver::{Integrator, MethodKind, Problem, State};
+use crate::solver::{Integrator, MethodKind, Problem};
 
 use super::body::Body;
 use super::fmu_states::HeldState;
@@ -103,8 +103,7 @@ impl Instance {
             sink,
             logging: LogCategory::ALL.map(|c| c.on_by_default(logging_on)),
             state: States::INSTANTIATED,
-            // Replaced by the scene's start below.
-            body: Body::Particle(State { position: Vec3::zeros(), velocity: Vec3::zeros() }),
+            body: Body::Unloaded,
             loaded_from: None,
             steps: 0,
             start_time: 0.0,
@@ -239,7 +238,10 @@ impl Instance {
                 self.check_value(var, self.values[vr])?;
             }
         }
-        self.load_initial_state()?;
+        // A read of an output in initialization mode may have loaded the start already.
+        if self.loaded_from.as_ref() != Some(&self.values) {
+            self.load_initial_state()?;
+        }
         self.solver = self.configured_integrator();
         self.time = self.start_time;
         self.state = States::STEP_COMPLETE;

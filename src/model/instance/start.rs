@@ -19,9 +19,10 @@ impl Instance {
         self.master_tolerance = None;
         self.solver = self.configured_integrator();
         self.input_derivatives = [None; 3];
-        // The scene's start values draw a valid cloud (the layout checked them), so this cannot
-        // fail; a master's values are checked when it reads or initializes.
-        let _ = self.load_initial_state();
+        self.steps = 0;
+        // Loaded from the start values as they are when initialization first needs them.
+        self.body = Body::Unloaded;
+        self.loaded_from = None;
     }
 
     /// Puts the particle at its initial position and velocity.

@@ -55,6 +55,7 @@ impl Instance {
         let motion = match &self.body {
             Body::Particle(motion) => *motion,
             Body::Cloud(_) => return self.step_cloud(t, h),
+            Body::Unloaded => unreachable!("fmi2DoStep comes after fmi2ExitInitializationMode, which loads the body"),
         };
         let problem = self.problem();
         let mut solver = self.solver;

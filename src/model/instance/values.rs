@@ -80,6 +80,7 @@ impl Instance {
         match &self.body {
             Body::Particle(motion) => self.particle_output(motion, computed, c, cache),
             Body::Cloud(cloud) => self.cloud_output(cloud, computed, c, parcel, cache),
+            Body::Unloaded => unreachable!("outputs are read from initialization mode on, which loads the body first"),
         }
     }
 
@@ -159,7 +160,7 @@ impl Instance {
             if !value.is_finite() {
                 let velocity = match &self.body {
                     Body::Particle(motion) => format!("velocity {} m/s, ", Decimals(motion.velocity.as_slice())),
-                    Body::Cloud(_) => String::new(),
+                    Body::Cloud(_) | Body::Unloaded => String::new(),
                 };
                 return Err(Failure::error(format!(
                     "{} = {value} overflows f64 at the current state and inputs ({velocity}fluid velocity {} m/s)",

@@ -1,0 +1,291 @@
+//! A cloud of parcels: how it is drawn from its scene, advanced over a communication step and
+//! summed into the cloud outputs.
+//!
+//! Every parcel is integrated on its own, with its own step size, by the same method and the same
+//! [`Problem`] a one-particle scene builds (so a cloud of identical parcels gives the one-particle
+//! result bit for bit), except exponential Euler at a fixed step, which runs across parcels in
+//! vector lanes ([`crate::solver::batch`]). Parcels are independent over a step, so the step runs
+//! on the instance's own threads ([`super::workers`]) from [`PARALLEL_FROM`] parcels on, and the
+//! sums behind the outputs are taken over fixed chunks in a fixed order: no output bit depends on
+//! the number of threads. The drawing and the parcels are here, the step in `step.rs`, the
+//! outputs' sums in `sums.rs`.
+//!
+//! A parcel that leaves the scene's domain is moved behind the active ones (a stable partition:
+//! the active ones keep their order) and costs nothing more; what left is counted by face.
+
+mod step;
+mod sums;
+
+use serde::{Deserialize, Serialize};
+
+use crate::physics::{Particle, Vec3};
+use crate::scene::sampling::{stream, unit_draw};
+use crate::scene::{CloudScene, ScalarSpec, VectorSpec};
+use crate::solver::{Integrator, State};
+use step::Scratch;
+
+pub use sums::{Aggregates, Coupling};
+
+/// From this many active parcels on, a step and the sums run on the instance's threads.
+///
+/// Why this size: it gives every one of two threads at least two chunks of [`CHUNK`] parcels; a
+/// smaller cloud's whole step (about 30 µs for 10³ parcels with exponential Euler) is of the order of
+/// what handing work to another thread costs. Not tuned further: `cargo bench --bench cloud_cost`
+/// shows 10³ parcels on one thread and 10⁴ on two.
+pub const PARALLEL_FROM: usize = 1024;
+
+/// Parcels per parallel task and per partial sum. Fixed, so that the sums are the same for
+/// every thread count.
+const CHUNK: usize = 256;
+
+/// What a parcel's motion is between steps.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Motion {
+    /// Position \[m\].
+    pub position: [f64; 3],
+    /// Velocity \[m/s\].
+    pub velocity: [f64; 3],
+    /// The step an adaptive method tries next (0: none yet).
+    pub next_step: f64,
+    /// The acceleration velocity Verlet carries (NaN in x: none).
+    pub carried: [f64; 3],
+}
+
+/// Equal to the bit: an FMU state restores the same bits, and "no carried acceleration" is NaN.
+impl PartialEq for Motion {
+    fn eq(&self, other: &Self) -> bool {
+        let bits = |m: &Motion| {
+            let mut all = [0u64; 10];
+            for (slot, x) in
+                all.iter_mut().zip(m.position.iter().chain(&m.velocity).chain([&m.next_step]).chain(&m.carried))
+            {
+                *slot = x.to_bits();
+            }
+            all
+        };
+        bits(self) == bits(other)
+    }
+}
+
+impl Motion {
+    fn state(&self) -> State {
+        State { position: Vec3::from(self.position), velocity: Vec3::from(self.velocity) }
+    }
+
+    /// `integrator` with this parcel's memory.
+    fn integrator(&self, template: Integrator) -> Integrator {
+        let mut integrator = template;
+        integrator.set_next_step((self.next_step > 0.0).then_some(self.next_step));
+        integrator.set_carried_acceleration((!self.carried[0].is_nan()).then(|| Vec3::from(self.carried)));
+        integrator
+    }
+
+    fn remember(&mut self, state: &State, integrator: &Integrator) {
+        self.position = state.position.into();
+        self.velocity = state.velocity.into();
+        self.next_step = integrator.next_step().unwrap_or(0.0);
+        self.carried = integrator.carried_acceleration().map_or([f64::NAN; 3], Into::into);
+    }
+}
+
+/// What left the domain.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Escaped {
+    /// Parcels.
+    pub count: u64,
+    /// Mass of the real particles \[kg\].
+    pub mass: f64,
+    /// Mass by face, in [`Face::ALL`] order \[kg\].
+    pub through: [f64; 6],
+    /// Σ mass × residence time \[kg·s\].
+    pub mass_time: f64,
+}
+
+/// The parcels of one instance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cloud {
+    /// Real particles per parcel.
+    pub parcel_size: f64,
+    /// Each slot's radius and density (the slot's parcel's).
+    pub particles: Vec<[f64; 2]>,
+    /// Each slot's motion.
+    pub motion: Vec<Motion>,
+    /// The parcel (from 0) in each slot.
+    pub id: Vec<u32>,
+    /// The slot of each parcel.
+    pub slot: Vec<u32>,
+    /// Slots `0..active` are in the cloud, the others have escaped.
+    pub active: usize,
+    /// What left the domain.
+    pub escaped: Escaped,
+    /// Internal steps of the last communication step, summed over the parcels.
+    pub steps: u64,
+    /// Where a step computes the new motion (kept between steps so that none allocates).
+    #[serde(skip)]
+    scratch: Scratch,
+}
+
+/// The cloud's parameters as the instance holds them now.
+pub struct Draw<'a> {
+    /// The scene's cloud.
+    pub scene: &'a CloudScene,
+    /// `cloud.parcel_size`.
+    pub parcel_size: f64,
+    /// The radius parameters: one value, or (median, spread) / (min, max).
+    pub radius: [f64; 2],
+    /// The density parameters, as `radius`.
+    pub density: [f64; 2],
+    /// `cloud.initial_position.*`, when the scene gives one position.
+    pub initial_position: Option<[f64; 3]>,
+    /// `cloud.initial_velocity.*`, when the scene gives one velocity.
+    pub initial_velocity: Option<[f64; 3]>,
+}
+
+fn scalar(spec: &ScalarSpec, parameters: [f64; 2], seed: u64, stream: u64, i: usize) -> f64 {
+    match spec {
+        ScalarSpec::Value(_) => parameters[0],
+        ScalarSpec::List(values, _) => values[i],
+        drawn => drawn
+            .distribution(parameters)
+            .expect("the drawn forms have a distribution")
+            .quantile(unit_draw(seed, stream, i as u64)),
+    }
+}
+
+fn vector(spec: &VectorSpec, parameter: Option<[f64; 3]>, seed: u64, streams: [u64; 3], i: usize) -> [f64; 3] {
+    match spec {
+        VectorSpec::Value(_) => parameter.expect("a one-vector start is a parameter"),
+        VectorSpec::List(values) => values[i],
+        VectorSpec::Box { min, max } => {
+            std::array::from_fn(|c| min[c] + unit_draw(seed, streams[c], i as u64) * (max[c] - min[c]))
+        }
+    }
+}
+
+/// A parcel's state is not finite or not positive where it must be, after drawing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawError {
+    /// The parcel (from 0).
+    pub parcel: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl Cloud {
+    /// The cloud `draw` describes, at its start.
+    pub fn draw(draw: &Draw) -> Result<Cloud, DrawError> {
+        let scene = draw.scene;
+        let n = scene.count;
+        let mut particles = Vec::with_capacity(n);
+        let mut motion = Vec::with_capacity(n);
+        for i in 0..n {
+            let radius = scalar(&scene.radius, draw.radius, scene.seed, stream::RADIUS, i);
+            let density = scalar(&scene.density, draw.density, scene.seed, stream::DENSITY, i);
+            for (what, value) in [("radius", radius), ("density", density)] {
+                if !(value.is_finite() && value > 0.0) {
+                    return Err(DrawError {
+                        parcel: i,
+                        message: format!("{what} = {value} must be a finite number > 0"),
+                    });
+                }
+            }
+            particles.push([radius, density]);
+            let position = vector(
+                &scene.initial_position,
+                draw.initial_position,
+                scene.seed,
+                [stream::POSITION_X, stream::POSITION_Y, stream::POSITION_Z],
+                i,
+            );
+            if let Some(domain) = &scene.domain
+                && !domain.contains(position)
+            {
+                return Err(DrawError { parcel: i, message: "starts outside cloud.domain".into() });
+            }
+            let velocity = vector(
+                &scene.initial_velocity,
+                draw.initial_velocity,
+                scene.seed,
+                [stream::VELOCITY_X, stream::VELOCITY_Y, stream::VELOCITY_Z],
+                i,
+            );
+            motion.push(Motion { position, velocity, next_step: 0.0, carried: [f64::NAN; 3] });
+        }
+        Ok(Cloud {
+            parcel_size: draw.parcel_size,
+            particles,
+            motion,
+            id: (0..n as u32).collect(),
+            slot: (0..n as u32).collect(),
+            active: n,
+            escaped: Escaped::default(),
+            steps: 0,
+            scratch: Scratch::default(),
+        })
+    }
+
+    /// What makes this cloud unusable for a scene of `count` parcels (a corrupted FMU state), if
+    /// anything.
+    pub fn inconsistency(&self, count: usize) -> Option<String> {
+        let n = count;
+        if self.particles.len() != n || self.motion.len() != n || self.id.len() != n || self.slot.len() != n {
+            return Some(format!("{} parcels for a scene of {n}", self.particles.len()));
+        }
+        if self.active > n {
+            return Some(format!("{} active parcels of {n}", self.active));
+        }
+        let mut seen = vec![false; n];
+        for (s, &id) in self.id.iter().enumerate() {
+            let id = id as usize;
+            if id >= n || seen[id] || self.slot[id] as usize != s {
+                return Some(format!("slot {s} holds parcel {id}: not a permutation"));
+            }
+            seen[id] = true;
+        }
+        let finite = |x: &[f64]| x.iter().all(|c| c.is_finite());
+        if let Some(s) = (0..n).find(|&s| {
+            let m = &self.motion[s];
+            let [r, rho] = self.particles[s];
+            !(finite(&m.position)
+                && finite(&m.velocity)
+                && m.next_step.is_finite()
+                && m.next_step >= 0.0
+                && (m.carried[0].is_nan() || finite(&m.carried))
+                && r.is_finite()
+                && r > 0.0
+                && rho.is_finite()
+                && rho > 0.0)
+        }) {
+            return Some(format!("slot {s} is not finite"));
+        }
+        let e = &self.escaped;
+        let sums = [e.mass, e.mass_time].into_iter().chain(e.through);
+        if !(self.parcel_size.is_finite() && self.parcel_size > 0.0)
+            || sums.into_iter().any(|x| !(x.is_finite() && x >= 0.0))
+        {
+            return Some("non-finite or negative parcel size or escaped mass".into());
+        }
+        None
+    }
+
+    /// The particle in slot `s`.
+    pub fn particle(&self, s: usize) -> Particle {
+        let [radius, density] = self.particles[s];
+        Particle { radius, density }
+    }
+
+    /// The particle of parcel `i` (from 0).
+    pub fn particle_of(&self, i: usize) -> Particle {
+        self.particle(self.slot[i] as usize)
+    }
+
+    /// The motion of parcel `i` (from 0).
+    pub fn motion_of(&self, i: usize) -> &Motion {
+        &self.motion[self.slot[i] as usize]
+    }
+
+    /// Whether parcel `i` is still in the cloud.
+    pub fn is_active(&self, i: usize) -> bool {
+        (self.slot[i] as usize) < self.active
+    }
+}

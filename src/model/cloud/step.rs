@@ -1,0 +1,278 @@
+//! A cloud's communication step: every active parcel advanced (in chunks, on the instance's
+//! threads from [`PARALLEL_FROM`] parcels on), then what left the domain counted and moved behind
+//! the rest, all in buffers kept from the step before.
+
+use rayon::ThreadPool;
+use rayon::prelude::*;
+
+use crate::physics::{Fluid, Forces, Particle, Vec3};
+use crate::scene::{CloudDomain, Face};
+use crate::solver::batch::{self, BatchProblem, BatchState};
+use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
+
+use super::{CHUNK, Cloud, Motion, PARALLEL_FROM};
+
+/// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
+type ChunkResult = Result<u64, (usize, SolveError)>;
+
+/// Working memory of [`Cloud::advance`], kept between steps so that a step allocates nothing once
+/// the cloud has run one: not part of the cloud's state, so a copy (an FMU state) starts without
+/// it and two clouds compare equal whatever it holds.
+#[derive(Debug, Default)]
+pub(super) struct Scratch {
+    /// The new motion, swapped with the old when no parcel escaped.
+    next: Vec<Motion>,
+    /// Each chunk's result.
+    results: Vec<ChunkResult>,
+    /// Whether the parcel in each slot left the domain in this step.
+    gone: Vec<bool>,
+    /// The lane kernel's working memory, one per chunk (chunks run in parallel).
+    lanes: Vec<batch::Buffers>,
+    /// The slots in their new order, and the particles and ids in it (the stable partition).
+    order: Vec<usize>,
+    particles: Vec<[f64; 2]>,
+    ids: Vec<u32>,
+}
+
+impl Clone for Scratch {
+    fn clone(&self) -> Self {
+        Scratch::default()
+    }
+}
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl Cloud {
+    /// Advances every active parcel by `h` under `fluid` (whose velocity changes at `a_f`) and
+    /// `forces`, each with its own copy of `template` and its own memory; then removes what left
+    /// `domain`, the step having begun at `t` of a run that began at `start`. From
+    /// [`PARALLEL_FROM`] active parcels on the chunks run on `pool`, if there is one.
+    ///
+    /// On an error (the first failing parcel's, by slot) nothing changes.
+    #[allow(clippy::too_many_arguments)]
+    pub fn advance(
+        &mut self,
+        fluid: &Fluid,
+        forces: &Forces,
+        a_f: Vec3,
+        template: Integrator,
+        h: f64,
+        domain: Option<&CloudDomain>,
+        times: (f64, f64),
+        pool: Option<&ThreadPool>,
+    ) -> Result<(), (usize, SolveError)> {
+        let active = self.active;
+        // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
+        // chunk reads the old motion and writes the new (one pass over memory each way), and a
+        // cloud with no escapes swaps the buffers instead of copying back.
+        let mut scratch = std::mem::take(&mut self.scratch);
+        if scratch.next.len() != self.motion.len() {
+            scratch.next.clone_from(&self.motion);
+        }
+        let particles = &self.particles[..active];
+        let old = &self.motion[..active];
+        let vector_step = match template {
+            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
+            _ => None,
+        };
+        type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut batch::Buffers));
+        let frozen = Frozen { fluid, forces, a_f, h };
+        let step = |(k, (((new, old), particles), buffers)): Chunk| {
+            let offset = k * CHUNK;
+            match vector_step {
+                Some(step) => lanes_chunk(old, new, particles, &frozen, step, buffers),
+                None => scalar_chunk(old, new, particles, &frozen, template),
+            }
+            .map_err(|(j, e)| (offset + j, e))
+        };
+        let chunks = active.div_ceil(CHUNK);
+        if scratch.lanes.len() < chunks {
+            scratch.lanes.resize_with(chunks, Default::default);
+        }
+        let new = &mut scratch.next[..active];
+        let lanes = &mut scratch.lanes[..chunks];
+        let results = &mut scratch.results;
+        match pool {
+            Some(pool) if active >= PARALLEL_FROM => pool.install(|| {
+                new.par_chunks_mut(CHUNK)
+                    .zip(old.par_chunks(CHUNK))
+                    .zip(particles.par_chunks(CHUNK))
+                    .zip(lanes.par_iter_mut())
+                    .enumerate()
+                    .map(step)
+                    .collect_into_vec(results)
+            }),
+            _ => {
+                results.clear();
+                let chunks = new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK));
+                results.extend(chunks.zip(lanes.iter_mut()).enumerate().map(step));
+            }
+        }
+        let failed = scratch.results.iter().find_map(|r| r.as_ref().err().cloned());
+        if let Some((s, e)) = failed {
+            self.scratch = scratch;
+            return Err((self.id[s] as usize, e));
+        }
+        self.steps = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
+        let next = &scratch.next;
+        let gone = &mut scratch.gone;
+        gone.clear();
+        if let Some(domain) = domain {
+            gone.extend(next[..active].iter().map(|m| !domain.contains(m.position)));
+        }
+        if !gone.iter().any(|g| *g) {
+            if active == self.motion.len() {
+                std::mem::swap(&mut self.motion, &mut scratch.next);
+            } else {
+                // The escaped parcels' motion, behind the active ones, stays where it is.
+                self.motion[..active].copy_from_slice(&next[..active]);
+            }
+            self.scratch = scratch;
+            return Ok(());
+        }
+        let domain = domain.expect("only a domain removes parcels");
+        for s in (0..active).filter(|&s| gone[s]) {
+            self.record_escape(s, &next[s], domain, h, times);
+        }
+        // The stable partition: the parcels still in the cloud keep their order, those that just
+        // left follow, then those that left before.
+        let (order, particles, ids) = (&mut scratch.order, &mut scratch.particles, &mut scratch.ids);
+        order.clear();
+        order.extend((0..active).filter(|&s| !gone[s]).chain((0..active).filter(|&s| gone[s])));
+        particles.clear();
+        particles.extend(order.iter().map(|&s| self.particles[s]));
+        ids.clear();
+        ids.extend(order.iter().map(|&s| self.id[s]));
+        for (k, &s) in order.iter().enumerate() {
+            self.motion[k] = next[s];
+            self.particles[k] = particles[k];
+            self.id[k] = ids[k];
+            self.slot[ids[k] as usize] = k as u32;
+        }
+        self.active = gone.iter().filter(|g| !**g).count();
+        self.scratch = scratch;
+        Ok(())
+    }
+
+    /// Counts the parcel in slot `s`, which ended the step of `h` at `end` outside `domain`:
+    /// the face it crossed first on the straight path from where it began, and when.
+    fn record_escape(&mut self, s: usize, end: &Motion, domain: &CloudDomain, h: f64, (t, start): (f64, f64)) {
+        let begin = self.motion[s].position;
+        let mut first: Option<(f64, Face)> = None;
+        for (c, (&b, &e)) in begin.iter().zip(&end.position).enumerate() {
+            let crossing = if e < domain.min[c] {
+                Some(((domain.min[c] - b) / (e - b), Face::of(c, false)))
+            } else if e > domain.max[c] {
+                Some(((domain.max[c] - b) / (e - b), Face::of(c, true)))
+            } else {
+                None
+            };
+            if let Some((fraction, face)) = crossing
+                && first.is_none_or(|(f, _)| fraction < f)
+            {
+                first = Some((fraction, face));
+            }
+        }
+        let (fraction, face) = first.expect("a parcel outside the box is beyond one of its faces");
+        let mass = self.parcel_size * self.particle(s).mass();
+        let left_at = t + fraction.clamp(0.0, 1.0) * h;
+        let e = &mut self.escaped;
+        e.count += 1;
+        e.mass += mass;
+        e.through[Face::ALL.iter().position(|f| *f == face).expect("one of the faces")] += mass;
+        e.mass_time += mass * (left_at - start);
+    }
+}
+
+/// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
+struct Frozen<'a> {
+    fluid: &'a Fluid,
+    forces: &'a Forces,
+    a_f: Vec3,
+    h: f64,
+}
+
+impl Frozen<'_> {
+    /// The one-particle problem of the parcel with radius and density `p`.
+    fn problem(&self, p: &[f64; 2]) -> Problem {
+        Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
+    }
+}
+
+/// Advances the parcels of one chunk, each by its own copy of `template`; returns their internal
+/// steps, or the first failing parcel (in the chunk) and its error.
+fn scalar_chunk(
+    old: &[Motion],
+    new: &mut [Motion],
+    particles: &[[f64; 2]],
+    frozen: &Frozen,
+    template: Integrator,
+) -> Result<u64, (usize, SolveError)> {
+    let mut steps = 0;
+    for (j, ((m, before), p)) in new.iter_mut().zip(old).zip(particles).enumerate() {
+        let problem = frozen.problem(p);
+        let mut integrator = before.integrator(template);
+        let (state, stats) = integrator.advance(&problem, &before.state(), frozen.h).map_err(|e| (j, e))?;
+        *m = *before;
+        m.remember(&state, &integrator);
+        steps += stats.accepted;
+    }
+    Ok(steps)
+}
+
+/// Exponential Euler at internal step `step` over one chunk, across the parcels in vector lanes
+/// ([`batch::exponential_euler`]): the same steps as [`scalar_chunk`], to 1e-14 of the terms
+/// each result is summed from.
+fn lanes_chunk(
+    old: &[Motion],
+    new: &mut [Motion],
+    particles: &[[f64; 2]],
+    frozen: &Frozen,
+    step: Option<f64>,
+    buffers: &mut batch::Buffers,
+) -> Result<u64, (usize, SolveError)> {
+    let n = old.len();
+    let mut coefficients = [[0.0; CHUNK]; 6];
+    let mut position = [[0.0; CHUNK]; 3];
+    let mut velocity = [[0.0; CHUNK]; 3];
+    for (j, (m, p)) in old.iter().zip(particles).enumerate() {
+        let problem = frozen.problem(p);
+        coefficients[0][j] = problem.drag.stokes_coefficient;
+        coefficients[1][j] = problem.drag.reynolds_per_speed;
+        coefficients[2][j] = problem.drag.inverse_mass;
+        for c in 0..3 {
+            coefficients[3 + c][j] = problem.forcing[c];
+            position[c][j] = m.position[c];
+            velocity[c][j] = m.velocity[c];
+        }
+    }
+    let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
+    let problem = BatchProblem {
+        law: frozen.forces.drag,
+        stokes_coefficient: &stokes[..n],
+        reynolds_per_speed: &reynolds[..n],
+        inverse_mass: &inverse_mass[..n],
+        forcing: [&fx[..n], &fy[..n], &fz[..n]],
+        fluid_velocity: frozen.fluid.velocity.into(),
+        fluid_acceleration: frozen.a_f.into(),
+    };
+    let [px, py, pz] = &mut position;
+    let [vx, vy, vz] = &mut velocity;
+    let state = BatchState {
+        position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
+        velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
+    };
+    let steps = batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)?;
+    for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
+        *m = Motion {
+            position: [position[0][j], position[1][j], position[2][j]],
+            velocity: [velocity[0][j], velocity[1][j], velocity[2][j]],
+            ..*before
+        };
+    }
+    Ok(steps * n as u64)
+}

@@ -1,0 +1,136 @@
+//! The cloud outputs: what every parcel puts on the fluid, and the sums over the cloud, taken
+//! over fixed chunks in a fixed order so that no bit depends on the number of threads.
+
+use rayon::ThreadPool;
+use rayon::prelude::*;
+
+use crate::physics::{Fluid, Forces, Particle, Vec3};
+use crate::solver::Problem;
+
+use super::{CHUNK, Cloud, Motion, PARALLEL_FROM};
+
+/// The cloud outputs that depend on the motion and the inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Aggregates {
+    /// Mass of the real particles \[kg\].
+    pub mass: f64,
+    /// Mass-weighted mean position \[m\] (0 for an empty cloud).
+    pub mean_position: [f64; 3],
+    /// Mass-weighted mean velocity \[m/s\] (0 for an empty cloud).
+    pub mean_velocity: [f64; 3],
+    /// Mass-weighted mean acceleration \[m/s²\] (0 for an empty cloud).
+    pub mean_acceleration: [f64; 3],
+    /// The largest parcel Reynolds number.
+    pub max_reynolds: f64,
+    /// The force on the fluid \[N\].
+    pub force_on_fluid: [f64; 3],
+    /// Σ parcel_size·k·(1 + α) \[kg/s\].
+    pub force_coefficient: f64,
+}
+
+/// What one parcel puts on the fluid, and its drag, at its current motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coupling {
+    /// The drag force on one particle \[N\].
+    pub drag: Vec3,
+    /// Its Reynolds number.
+    pub reynolds: f64,
+    /// The coupled forces on one particle (drag, pressure gradient, added mass) \[N\].
+    pub coupled: Vec3,
+    /// k·(1 + α) \[kg/s\]: d(−drag)/d(u_f) along the slip.
+    pub coefficient: f64,
+    /// dv/dt \[m/s²\].
+    pub acceleration: Vec3,
+}
+
+impl Coupling {
+    /// Of `particle` at velocity `v` in `fluid` (accelerating at `a_f`) under `forces`.
+    pub fn of(particle: &Particle, v: Vec3, fluid: &Fluid, forces: &Forces, a_f: Vec3) -> Coupling {
+        let problem = Problem::new(particle, fluid, forces, a_f);
+        let w = v - fluid.velocity;
+        let e = problem.drag.evaluate(&w);
+        let drag = -e.coefficient * w;
+        let acceleration = problem.acceleration(&v, 0.0);
+        let volume_density = fluid.density * particle.volume();
+        let mut coupled = drag;
+        if forces.pressure_gradient {
+            coupled += volume_density * a_f;
+        }
+        if let Some(c) = forces.added_mass {
+            coupled += c * volume_density * (a_f - acceleration);
+        }
+        Coupling {
+            drag,
+            reynolds: e.reynolds,
+            coupled,
+            coefficient: e.coefficient * (1.0 + e.anisotropy()),
+            acceleration,
+        }
+    }
+}
+
+/// Partial sums over one chunk of parcels.
+#[derive(Clone, Copy, Default)]
+struct Sums {
+    mass: f64,
+    moment: Vec3,
+    momentum: Vec3,
+    rate: Vec3,
+    max_reynolds: f64,
+    coupled: Vec3,
+    coefficient: f64,
+}
+
+impl Cloud {
+    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`; from
+    /// [`PARALLEL_FROM`] active parcels on, summed on `pool` if there is one.
+    pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3, pool: Option<&ThreadPool>) -> Aggregates {
+        let active = self.active;
+        let sums = |(motion, particles): (&[Motion], &[[f64; 2]])| {
+            let mut s = Sums::default();
+            for (m, p) in motion.iter().zip(particles) {
+                let particle = Particle { radius: p[0], density: p[1] };
+                let v = Vec3::from(m.velocity);
+                let c = Coupling::of(&particle, v, fluid, forces, a_f);
+                let mass = particle.mass();
+                s.mass += mass;
+                s.moment += mass * Vec3::from(m.position);
+                s.momentum += mass * v;
+                s.rate += mass * c.acceleration;
+                s.max_reynolds = s.max_reynolds.max(c.reynolds);
+                s.coupled += c.coupled;
+                s.coefficient += c.coefficient;
+            }
+            s
+        };
+        let (motion, particles) = (&self.motion[..active], &self.particles[..active]);
+        let partial: Vec<Sums> = match pool {
+            Some(pool) if active >= PARALLEL_FROM => {
+                pool.install(|| motion.par_chunks(CHUNK).zip(particles.par_chunks(CHUNK)).map(sums).collect())
+            }
+            _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).map(sums).collect(),
+        };
+        // Combined in chunk order, whatever thread computed each chunk.
+        let mut total = Sums::default();
+        for s in partial {
+            total.mass += s.mass;
+            total.moment += s.moment;
+            total.momentum += s.momentum;
+            total.rate += s.rate;
+            total.max_reynolds = total.max_reynolds.max(s.max_reynolds);
+            total.coupled += s.coupled;
+            total.coefficient += s.coefficient;
+        }
+        let mean = |sum: Vec3| if total.mass > 0.0 { (sum / total.mass).into() } else { [0.0; 3] };
+        let n = self.parcel_size;
+        Aggregates {
+            mass: n * total.mass,
+            mean_position: mean(total.moment),
+            mean_velocity: mean(total.momentum),
+            mean_acceleration: mean(total.rate),
+            max_reynolds: total.max_reynolds,
+            force_on_fluid: (-n * total.coupled).into(),
+            force_coefficient: n * total.coefficient,
+        }
+    }
+}

@@ -1,0 +1,386 @@
+//! A cloud scene's variables: its parameters (one value, or a distribution's), its aggregate
+//! outputs, and the per-parcel variables that come after all others.
+
+use crate::scene::{CloudScene, Domain, Face, ScalarSpec, Scene, SceneError, VectorSpec};
+
+use super::super::super::variables::{BaseType, Causality, Unit};
+use super::super::Quantity;
+use super::{Builder, Declaration};
+
+/// The cloud's parameters, in layout order.
+pub(super) const CLOUD_PARAMETERS: [Quantity; 13] = [
+    Quantity::CloudParcelSize,
+    Quantity::CloudRadius,
+    Quantity::CloudRadiusMedian,
+    Quantity::CloudRadiusSpread,
+    Quantity::CloudRadiusMin,
+    Quantity::CloudRadiusMax,
+    Quantity::CloudDensity,
+    Quantity::CloudDensityMedian,
+    Quantity::CloudDensitySpread,
+    Quantity::CloudDensityMin,
+    Quantity::CloudDensityMax,
+    Quantity::CloudInitialPosition,
+    Quantity::CloudInitialVelocity,
+];
+
+/// The quantities of one scalar parcel property: one value, median, spread, min, max.
+struct ScalarQuantities {
+    key: &'static str,
+    what: &'static str,
+    unit: Unit,
+    quantities: [Quantity; 5],
+}
+
+/// The parameters of one scalar parcel property, as the scene gives it.
+fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> Result<(), SceneError> {
+    use Causality::Parameter;
+    let [value, median, spread, min, max] = q.quantities;
+    let name = |suffix: &str| format!("{}{suffix}", q.key);
+    match spec {
+        ScalarSpec::Value(v) => b.declare(
+            Declaration::new(value, name(""), Parameter, format!("{} of every parcel (> 0)", q.what))
+                .unit(q.unit)
+                .domain(Domain::Positive)
+                .start(v, q.key),
+        ),
+        ScalarSpec::List(..) => Ok(()),
+        ScalarSpec::Lognormal { median: m, geometric_std: g, .. } => {
+            b.declare(
+                Declaration::new(
+                    median,
+                    name(".median"),
+                    Parameter,
+                    format!("Median of the parcels' log-normal {} (> 0)", q.what.to_lowercase()),
+                )
+                .unit(q.unit)
+                .domain(Domain::Positive)
+                .start(m, q.key),
+            )?;
+            b.declare(
+                Declaration::new(
+                    spread,
+                    name(".geometric_std"),
+                    Parameter,
+                    format!("Geometric standard deviation of the parcels' log-normal {} (>= 1)", q.what.to_lowercase()),
+                )
+                .unit(Unit::One)
+                .domain(Domain::Range { min: 1.0, max: 1e3 })
+                .start(g, q.key),
+            )
+        }
+        ScalarSpec::Uniform { min: lo, max: hi } => {
+            for (quantity, bound, suffix, text) in [(min, lo, ".min", "Lower"), (max, hi, ".max", "Upper")] {
+                b.declare(
+                    Declaration::new(
+                        quantity,
+                        name(suffix),
+                        Parameter,
+                        format!("{text} bound of the parcels' uniform {} (> 0)", q.what.to_lowercase()),
+                    )
+                    .unit(q.unit)
+                    .domain(Domain::Positive)
+                    .start(bound, q.key),
+                )?;
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The cloud's parameters: the parcel size, and those of the radius, density and start.
+pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> Result<(), SceneError> {
+    use Causality::Parameter;
+    b.declare(
+        Declaration::new(
+            Quantity::CloudParcelSize,
+            "cloud.parcel_size",
+            Parameter,
+            "Real particles per parcel (> 0): every parcel stands for this many identical particles",
+        )
+        .unit(Unit::One)
+        .domain(Domain::Positive)
+        .start(&cloud.parcel_size, "cloud.parcel_size"),
+    )?;
+    declare_scalar(
+        b,
+        &cloud.radius,
+        &ScalarQuantities {
+            key: "cloud.radius",
+            what: "Radius",
+            unit: Unit::Metre,
+            quantities: [
+                Quantity::CloudRadius,
+                Quantity::CloudRadiusMedian,
+                Quantity::CloudRadiusSpread,
+                Quantity::CloudRadiusMin,
+                Quantity::CloudRadiusMax,
+            ],
+        },
+    )?;
+    declare_scalar(
+        b,
+        &cloud.density,
+        &ScalarQuantities {
+            key: "cloud.density",
+            what: "Material density",
+            unit: Unit::KilogramPerCubicMetre,
+            quantities: [
+                Quantity::CloudDensity,
+                Quantity::CloudDensityMedian,
+                Quantity::CloudDensitySpread,
+                Quantity::CloudDensityMin,
+                Quantity::CloudDensityMax,
+            ],
+        },
+    )?;
+    for (quantity, spec, key, unit, text) in [
+        (
+            Quantity::CloudInitialPosition,
+            &cloud.initial_position,
+            "cloud.initial_position",
+            Unit::Metre,
+            "Position of every parcel at the start time, {c} component",
+        ),
+        (
+            Quantity::CloudInitialVelocity,
+            &cloud.initial_velocity,
+            "cloud.initial_velocity",
+            Unit::MetrePerSecond,
+            "Velocity of every parcel at the start time, {c} component",
+        ),
+    ] {
+        if let VectorSpec::Value(v) = spec {
+            b.declare(Declaration::new(quantity, key, Parameter, text).unit(unit).start3(v, key))?;
+        }
+    }
+    Ok(())
+}
+
+/// The cloud's aggregate outputs.
+pub(super) fn declare_cloud_outputs(
+    b: &mut Builder,
+    cloud: &CloudScene,
+    drag_depends: &[u32],
+) -> Result<(), SceneError> {
+    use Causality::Output;
+    let outputs = b.scene.outputs.cloud;
+    let mut motion: Vec<u32> = Vec::new();
+    for q in CLOUD_PARAMETERS {
+        motion.extend(b.vrs(q));
+    }
+    let with = |d: Declaration, deps: &[u32]| {
+        let components = d.quantity.components();
+        Declaration { depends_on: vec![deps.to_vec(); components], ..d }
+    };
+    let mut coupled = drag_depends.to_vec();
+    coupled.extend(b.vrs(Quantity::FluidAcceleration));
+    coupled.extend(b.vrs(Quantity::AddedMassCoefficient));
+    let list: Vec<(bool, Declaration, &[u32])> = vec![
+        (
+            outputs.count,
+            Declaration::new(Quantity::CloudCount, "cloud.count", Output, "Parcels in the cloud (those not escaped)")
+                .base(BaseType::Integer)
+                .domain(Domain::Count),
+            &motion,
+        ),
+        (
+            outputs.mass,
+            Declaration::new(
+                Quantity::CloudMass,
+                "cloud.mass",
+                Output,
+                "Mass of the real particles in the cloud: parcel_size times the parcels' mass",
+            )
+            .unit(Unit::Kilogram)
+            .domain(Domain::NonNegative),
+            &motion,
+        ),
+        (
+            outputs.mean_position,
+            Declaration::new(
+                Quantity::CloudMeanPosition,
+                "cloud.mean_position",
+                Output,
+                "Mass-weighted mean position of the cloud, {c} component",
+            )
+            .unit(Unit::Metre),
+            &motion,
+        ),
+        (
+            outputs.mean_velocity,
+            Declaration::new(
+                Quantity::CloudMeanVelocity,
+                "cloud.mean_velocity",
+                Output,
+                "Mass-weighted mean velocity of the cloud, {c} component",
+            )
+            .unit(Unit::MetrePerSecond),
+            &motion,
+        ),
+        (
+            outputs.max_reynolds,
+            Declaration::new(
+                Quantity::CloudMaxReynolds,
+                "cloud.max_reynolds",
+                Output,
+                "Largest particle Reynolds number in the cloud",
+            )
+            .unit(Unit::One)
+            .domain(Domain::NonNegative),
+            drag_depends,
+        ),
+        (
+            outputs.force_on_fluid,
+            Declaration::new(
+                Quantity::CloudForceOnFluid,
+                "cloud.force_on_fluid",
+                Output,
+                "Force of the cloud on the fluid, {c} component: minus the sum over parcels of parcel_size times \
+                 the drag, pressure-gradient and added-mass forces (not gravity or buoyancy)",
+            )
+            .unit(Unit::Newton),
+            &coupled,
+        ),
+        (
+            outputs.force_coefficient,
+            Declaration::new(
+                Quantity::CloudForceCoefficient,
+                "cloud.force_coefficient",
+                Output,
+                "Sum over parcels of parcel_size*k*(1 + alpha): a change du of the fluid velocity along the slip \
+                 changes cloud.force_on_fluid by -force_coefficient*du (for a semi-implicit coupling)",
+            )
+            .unit(Unit::KilogramPerSecond)
+            .domain(Domain::NonNegative),
+            drag_depends,
+        ),
+    ];
+    for (on, d, deps) in list {
+        if on {
+            b.declare(with(d, deps))?;
+        }
+    }
+    if outputs.escaped
+        && let Some(domain) = &cloud.domain
+    {
+        b.declare(with(
+            Declaration::new(
+                Quantity::CloudEscapedCount,
+                "cloud.escaped_count",
+                Output,
+                "Parcels that have left cloud.domain",
+            )
+            .base(BaseType::Integer)
+            .domain(Domain::Count),
+            &motion,
+        ))?;
+        b.declare(with(
+            Declaration::new(
+                Quantity::CloudEscapedMass,
+                "cloud.escaped_mass",
+                Output,
+                "Mass of the real particles that have left cloud.domain",
+            )
+            .unit(Unit::Kilogram)
+            .domain(Domain::NonNegative),
+            &motion,
+        ))?;
+        for face in Face::ALL.into_iter().filter(|f| domain.faces.contains(f)) {
+            let name = format!("cloud.escaped_mass.{}", face.name());
+            b.declare(with(
+                Declaration::new(
+                    Quantity::escaped_through(face),
+                    name,
+                    Output,
+                    format!("Mass of the real particles that have left cloud.domain through its {} face", face.name()),
+                )
+                .unit(Unit::Kilogram)
+                .domain(Domain::NonNegative),
+                &motion,
+            ))?;
+        }
+        b.declare(with(
+            Declaration::new(
+                Quantity::CloudMeanResidenceTime,
+                "cloud.mean_residence_time",
+                Output,
+                "Mass-weighted mean time the escaped mass spent in cloud.domain (0 before any escapes)",
+            )
+            .unit(Unit::Second)
+            .domain(Domain::NonNegative),
+            &motion,
+        ))?;
+    }
+    Ok(())
+}
+
+/// The per-parcel variables: the drawn radius and density, and the per-parcel outputs.
+pub(super) fn declare_parcel_outputs(b: &mut Builder, scene: &Scene, drag_depends: &[u32]) -> Result<(), SceneError> {
+    use Causality::{CalculatedParameter, Output};
+    let mut radius_deps = b.vrs(Quantity::CloudRadius);
+    for q in
+        [Quantity::CloudRadiusMedian, Quantity::CloudRadiusSpread, Quantity::CloudRadiusMin, Quantity::CloudRadiusMax]
+    {
+        radius_deps.extend(b.vrs(q));
+    }
+    let mut density_deps = b.vrs(Quantity::CloudDensity);
+    for q in [
+        Quantity::CloudDensityMedian,
+        Quantity::CloudDensitySpread,
+        Quantity::CloudDensityMin,
+        Quantity::CloudDensityMax,
+    ] {
+        density_deps.extend(b.vrs(q));
+    }
+    let d = Declaration::new(Quantity::ParcelRadius, "particle[#].radius", CalculatedParameter, "Radius of parcel #")
+        .unit(Unit::Metre)
+        .domain(Domain::Positive);
+    b.declare_parcels(Declaration { depends_on: vec![radius_deps], ..d })?;
+    let d = Declaration::new(
+        Quantity::ParcelDensity,
+        "particle[#].density",
+        CalculatedParameter,
+        "Material density of parcel #",
+    )
+    .unit(Unit::KilogramPerCubicMetre)
+    .domain(Domain::Positive);
+    b.declare_parcels(Declaration { depends_on: vec![density_deps], ..d })?;
+    let mut motion: Vec<u32> = Vec::new();
+    for q in CLOUD_PARAMETERS {
+        motion.extend(b.vrs(q));
+    }
+    let outputs = scene.outputs;
+    let per = |d: Declaration, deps: &[u32]| {
+        let components = d.quantity.components();
+        Declaration { depends_on: vec![deps.to_vec(); components], ..d }
+    };
+    if outputs.position {
+        let d = Declaration::new(Quantity::ParcelPosition, "particle[#].position", Output, "Position of parcel #, {c}")
+            .unit(Unit::Metre);
+        b.declare_parcels(per(d, &motion))?;
+    }
+    if outputs.velocity {
+        let d = Declaration::new(Quantity::ParcelVelocity, "particle[#].velocity", Output, "Velocity of parcel #, {c}")
+            .unit(Unit::MetrePerSecond);
+        b.declare_parcels(per(d, &motion))?;
+    }
+    if outputs.drag_force {
+        let d = Declaration::new(
+            Quantity::ParcelDragForce,
+            "particle[#].drag_force",
+            Output,
+            "Drag force on one particle of parcel #, {c}",
+        )
+        .unit(Unit::Newton);
+        b.declare_parcels(per(d, drag_depends))?;
+    }
+    if outputs.reynolds {
+        let d =
+            Declaration::new(Quantity::ParcelReynolds, "particle[#].reynolds", Output, "Reynolds number of parcel #")
+                .unit(Unit::One)
+                .domain(Domain::NonNegative);
+        b.declare_parcels(per(d, drag_depends))?;
+    }
+    Ok(())
+}
