@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::model::layout::Layout;
-use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
+use particle_drag_fmu::model::{Body, Instance, LogCategory, LogSink, Status};
 use particle_drag_fmu::scene::Scene;
 
 struct Quiet;
@@ -374,4 +374,47 @@ fn output_derivatives_of_a_cloud_match_its_motion() {
     let vr = vr(&i, "cloud.force_on_fluid.z");
     let err = i.get_real_output_derivatives(&[vr], &[1], &mut [0.0]).unwrap_err();
     assert!(err.message.contains("no time derivative"), "{}", err.message);
+}
+
+#[test]
+fn the_cloud_is_drawn_once_when_initialization_needs_it_from_the_values_set_by_then() {
+    let text = polydisperse(2000, 7, "");
+    let layout = Arc::new(Layout::build(&Scene::parse("test.toml", &text).unwrap()).unwrap());
+    let guid = Description::guid_of(&layout);
+    let mut i = Instance::new(Arc::clone(&layout), guid.clone(), false, Box::new(Quiet));
+    // Instantiation draws nothing (its cost does not grow with the cloud)...
+    assert!(matches!(i.body(), Body::Unloaded));
+    // ...and a state taken before initialization restores one that draws from its own values.
+    set(&mut i, "cloud.radius.median", 4e-5);
+    let early = i.get_fmu_state(None).unwrap();
+    let early_bytes = i.serialize_fmu_state(early).unwrap().to_vec();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    assert!(matches!(i.body(), Body::Unloaded), "entering initialization draws nothing either");
+    // The first read draws it, from the median set before.
+    let first = get(&mut i, "particle[1].radius");
+    assert!(matches!(i.body(), Body::Cloud(_)));
+    let mut expected = Instance::new(Arc::clone(&layout), guid.clone(), false, Box::new(Quiet));
+    set(&mut expected, "cloud.radius.median", 4e-5);
+    expected.setup_experiment(None, 0.0, None).unwrap();
+    expected.enter_initialization_mode().unwrap();
+    expected.exit_initialization_mode().unwrap();
+    assert_eq!(first.to_bits(), get(&mut expected, "particle[1].radius").to_bits());
+    i.exit_initialization_mode().unwrap();
+    run(&mut i, 3, 0.01);
+    run(&mut expected, 3, 0.01);
+    assert_eq!(vector(&mut i, "cloud.mean_position"), vector(&mut expected, "cloud.mean_position"));
+    // The early state, restored in a fresh instance through its bytes, draws the same cloud.
+    let mut other = Instance::new(Arc::clone(&layout), guid, false, Box::new(Quiet));
+    let restored = other.deserialize_fmu_state(&early_bytes, None).unwrap();
+    other.set_fmu_state(restored).unwrap();
+    assert!(matches!(other.body(), Body::Unloaded));
+    other.setup_experiment(None, 0.0, None).unwrap();
+    other.enter_initialization_mode().unwrap();
+    other.exit_initialization_mode().unwrap();
+    run(&mut other, 3, 0.01);
+    assert_eq!(vector(&mut other, "cloud.mean_position"), vector(&mut i, "cloud.mean_position"));
+    // fmi2Reset lets the cloud go again.
+    i.reset().unwrap();
+    assert!(matches!(i.body(), Body::Unloaded));
 }

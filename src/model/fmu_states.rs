@@ -4,8 +4,6 @@
 //! pointer is an unknown handle, never a memory access. A state is checked whole before any of it
 //! is used: a refused state changes nothing.
 
-use std::sync::OnceLock;
-
 use crate::decimal::Decimals;
 use crate::physics::Vec3;
 use crate::solver::{MethodKind, State};
@@ -16,21 +14,8 @@ use super::instance::{CallResult, Failure, Instance, MAX_FMU_STATES};
 use super::layout::Quantity;
 use super::lifecycle::States;
 use super::logging::Status;
-use super::snapshot::{self, Snapshot};
+use super::snapshot::{self, HeldState, Snapshot};
 use super::variables::{BaseType, Causality};
-
-/// An FMU state the instance holds for the master, with its serialized bytes once a master
-/// asked for them (fmi2SerializedFMUstateSize and then fmi2SerializeFMUstate encode it once).
-pub struct HeldState {
-    snapshot: Snapshot,
-    bytes: OnceLock<Vec<u8>>,
-}
-
-impl HeldState {
-    fn new(snapshot: Snapshot) -> Self {
-        HeldState { snapshot, bytes: OnceLock::new() }
-    }
-}
 
 impl Instance {
     /// The instance's future as plain values.
@@ -46,6 +31,7 @@ impl Instance {
         };
         Snapshot {
             state: self.state.bits(),
+            loaded: !matches!(self.body, Body::Unloaded),
             values: self.values.clone(),
             position: particle.position.into(),
             velocity: particle.velocity.into(),
@@ -106,6 +92,15 @@ impl Instance {
         if !times_ok {
             return bad("non-finite or non-positive time, tolerance, step or derivative".into());
         }
+        // Initialization loads the body, so a state from after it has one; one from before has no
+        // cloud.
+        let initialized = [States::STEP_COMPLETE, States::STEP_FAILED, States::TERMINATED].contains(&state);
+        if !s.loaded && initialized {
+            return bad(format!("nothing loaded, but the state is {}", state.name()));
+        }
+        if !s.loaded && s.cloud.is_some() {
+            return bad("a cloud, but nothing loaded".into());
+        }
         match (&s.cloud, &self.layout.cloud) {
             (None, None) => {}
             (Some(cloud), Some(scene)) => {
@@ -114,8 +109,7 @@ impl Instance {
                 }
             }
             (Some(_), None) => return bad("a cloud, but the scene has none".into()),
-            // Before initialization is over the cloud is drawn again from the values anyway.
-            (None, Some(_)) if loads_again(state) => {}
+            (None, Some(_)) if !s.loaded => {}
             (None, Some(_)) => return bad("no cloud, but the scene has one".into()),
         }
         if let Some(a) = s.solver_carried_acceleration {
@@ -140,7 +134,7 @@ impl Instance {
         self.state = self.check_snapshot(s)?;
         self.values.clone_from(&s.values);
         self.body = match &s.cloud {
-            _ if loads_again(self.state) => Body::Unloaded,
+            _ if !s.loaded => Body::Unloaded,
             None => Body::Particle(State { position: Vec3::from(s.position), velocity: Vec3::from(s.velocity) }),
             Some(cloud) => Body::Cloud(Box::new(cloud.clone())),
         };
@@ -208,13 +202,6 @@ impl Instance {
         self.check_snapshot(&s)?;
         self.store_state(existing, s)
     }
-}
-
-/// Whether an instance in life-cycle state `state` loads its body from the values before it next
-/// uses it: up to the end of initialization (the first read of an output, or
-/// fmi2ExitInitializationMode, loads it), so a state of then restores with none.
-fn loads_again(state: States) -> bool {
-    state == States::INSTANTIATED || state == States::INITIALIZATION_MODE
 }
 
 /// The failure for a handle the instance does not hold.

@@ -10,13 +10,15 @@
 //!
 //! so that truncated, corrupted or foreign bytes (another model, another format) are refused.
 
+use std::sync::OnceLock;
+
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 4;
+pub const FORMAT_VERSION: u16 = 5;
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they
@@ -25,6 +27,10 @@ const CHECKSUM_LEN: usize = 8;
 pub struct Snapshot {
     /// Life-cycle state bits.
     pub state: u8,
+    /// Whether the particle or the cloud is loaded from the start values (not yet from
+    /// fmi2Instantiate or fmi2Reset until initialization loads it; then `position`, `velocity`
+    /// and `cloud` are unused). Added in format version 5.
+    pub loaded: bool,
     /// Every input's and parameter's value, by value reference (outputs' slots unused).
     pub values: Vec<f64>,
     /// Particle position \[m\]. Added in format version 3, with `velocity` and `steps` (they
@@ -53,6 +59,22 @@ pub struct Snapshot {
     /// The parcels, in a cloud scene (each with its own step size and carried acceleration).
     /// Added in format version 4.
     pub cloud: Option<super::cloud::Cloud>,
+}
+
+/// An FMU state the instance holds for the master, with its serialized bytes once a master
+/// asked for them (fmi2SerializedFMUstateSize and then fmi2SerializeFMUstate encode it once).
+pub struct HeldState {
+    /// The state.
+    pub(super) snapshot: Snapshot,
+    /// Its bytes, once encoded.
+    pub(super) bytes: OnceLock<Vec<u8>>,
+}
+
+impl HeldState {
+    /// `snapshot`, not encoded yet.
+    pub(super) fn new(snapshot: Snapshot) -> Self {
+        HeldState { snapshot, bytes: OnceLock::new() }
+    }
 }
 
 fn checksum(bytes: &[u8]) -> [u8; CHECKSUM_LEN] {
@@ -142,6 +164,7 @@ mod tests {
     fn sample() -> Snapshot {
         Snapshot {
             state: 4,
+            loaded: true,
             values: vec![1.0, -2.5, f64::MIN_POSITIVE, 3e300],
             position: [0.5, -0.0, 1e-300],
             velocity: [2.0, 0.0, -1.0],

@@ -113,6 +113,7 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: first time derivatives of the Real outputs at the current
     /// time (the position's is the velocity, the velocity's the acceleration, and so on).
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> CallResult {
+        self.ensure_loaded()?;
         let mut single = None;
         let mut aggregates = None;
         for ((&vr, &order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
@@ -124,9 +125,7 @@ impl Instance {
                     let rates = single.get_or_insert_with(|| Rates::of(&self.problem(), motion.velocity));
                     particle_rate(rates, computed, c)
                 }
-                (Body::Unloaded, Some(_)) => {
-                    unreachable!("output derivatives are read after initialization, which loads the body")
-                }
+                (Body::Unloaded, Some(_)) => unreachable!("ensure_loaded loaded the body"),
                 (Body::Cloud(cloud), Some(computed)) => {
                     self.cloud_rate(cloud, computed, c, entry.parcel, &mut aggregates)
                 }

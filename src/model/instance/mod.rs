@@ -15,10 +15,10 @@ use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::{Integrator, MethodKind, Problem};
 
 use super::body::Body;
-use super::fmu_states::HeldState;
 use super::layout::{Layout, Quantity};
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
+use super::snapshot::HeldState;
 use super::variables::Causality;
 use super::workers::Workers;
 

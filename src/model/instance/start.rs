@@ -25,6 +25,17 @@ impl Instance {
         self.loaded_from = None;
     }
 
+    /// Loads the body before a read of the outputs: when it is not loaded yet (from
+    /// fmi2Instantiate or fmi2Reset on), and in initialization mode again whenever a start value
+    /// changed since it was (outputs are "calculated" from the start values as they are now).
+    pub(super) fn ensure_loaded(&mut self) -> CallResult<()> {
+        let stale = self.state == States::INITIALIZATION_MODE && self.loaded_from.as_ref() != Some(&self.values);
+        if matches!(self.body, Body::Unloaded) || stale {
+            self.load_initial_state()?;
+        }
+        Ok(())
+    }
+
     /// Puts the particle at its initial position and velocity.
     pub(super) fn load_initial_state(&mut self) -> CallResult<()> {
         self.steps = 0;

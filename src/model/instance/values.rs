@@ -80,7 +80,7 @@ impl Instance {
         match &self.body {
             Body::Particle(motion) => self.particle_output(motion, computed, c, cache),
             Body::Cloud(cloud) => self.cloud_output(cloud, computed, c, parcel, cache),
-            Body::Unloaded => unreachable!("outputs are read from initialization mode on, which loads the body first"),
+            Body::Unloaded => unreachable!("every read loads the body first (ensure_loaded)"),
         }
     }
 
@@ -149,10 +149,7 @@ impl Instance {
 
     /// Reads `vrs` of type `base` into `out` through `convert`.
     fn get<T>(&mut self, vrs: &[u32], out: &mut [T], base: BaseType, convert: impl Fn(f64) -> T) -> CallResult {
-        if self.state == States::INITIALIZATION_MODE && self.loaded_from.as_ref() != Some(&self.values) {
-            // Outputs are "calculated" from the start values as they are now.
-            self.load_initial_state()?;
-        }
+        self.ensure_loaded()?;
         let mut cache = Cache::default();
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             let entry = self.variable(vr, base)?;

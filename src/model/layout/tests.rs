@@ -81,3 +81,17 @@ fn a_cloud_puts_its_per_parcel_variables_last_at_offset_plus_stride_times_parcel
         Causality::CalculatedParameter
     );
 }
+
+#[test]
+fn cloud_threads_is_an_integer_parameter_whose_range_the_scene_is_held_to() {
+    let text = "[model]\nname = \"T\"\n[cloud]\ncount = 3\nthreads = 2\n";
+    let layout = Layout::build(&Scene::parse("t.toml", text).unwrap()).unwrap();
+    let threads = layout.variable(layout.find("cloud.threads").unwrap()).unwrap();
+    assert_eq!((threads.base, threads.causality, threads.start), (BaseType::Integer, Causality::Parameter, Some(2.0)));
+    let text = "[model]\nname = \"T\"\n[cloud]\ncount = 3\nthreads = 2000\n";
+    let e = Layout::build(&Scene::parse("t.toml", text).unwrap()).unwrap_err();
+    assert_eq!((e.line, e.key.as_str()), (Some(5), "cloud.threads"), "{e}");
+    // A one-particle scene has no pool to size.
+    let layout = Layout::build(&Scene::parse("p.toml", "[model]\nname = \"P\"\n").unwrap()).unwrap();
+    assert_eq!(layout.find("cloud.threads"), None);
+}

@@ -141,11 +141,19 @@ fn relative(a: f64, b: f64) -> f64 {
 }
 
 /// The variants this machine runs.
+///
+/// A variant this machine lacks is skipped, and said so on the test's output (`cargo test --
+/// --nocapture` shows it), so that a run on an older machine does not pass for one that checked
+/// every variant.
 fn variants() -> Vec<Isa> {
     let mut all = vec![Isa::Baseline];
     #[cfg(target_arch = "x86_64")]
     all.extend([Isa::Avx2, Isa::Avx512]);
-    all.into_iter().filter(|isa| isa.available()).collect()
+    let (available, missing): (Vec<Isa>, Vec<Isa>) = all.into_iter().partition(|isa| isa.available());
+    for isa in missing {
+        println!("skipped: this machine has no {} (that variant of the kernel is not checked here)", isa.name());
+    }
+    available
 }
 
 /// The largest difference between the batch kernel and the scalar method.
