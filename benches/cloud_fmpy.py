@@ -36,8 +36,9 @@ The comparison: the cloud's own work is taken from the 10^4-parcel run, c = T(10
 parcel-step (so c still carries 10^-4 of the fixed per-doStep costs), and the prediction for
 10^5 parcels is P = 10^5 * 10 * c + T(one). The goal is met when T(10^5) <= P; the ratio
 T(10^5)/P is printed with the ratios of the quartiles, and the same ratio from the fastest doStep of
-each scene (on a shared machine the one least disturbed by other work). Both clouds run on the same rayon pool
-(--threads sets RAYON_NUM_THREADS; default: rayon's, one thread per core).
+each scene (on a shared machine the one least disturbed by other work). Each cloud instance runs on a pool of
+its own of cloud.threads = 0 threads, which follows RAYON_NUM_THREADS (--threads sets it; default: one thread
+per core).
 
 The model description of a 10^5-parcel scene lists 2*10^5 calculated parameters (each parcel's radius
 and density): about 60 MB. The benchmark reads only what it needs (the GUID and the value references of
@@ -226,8 +227,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=pathlib.Path, default=REPO / "target" / "bench" / "cloud_fmpy")
     args = parser.parse_args(argv)
     if args.threads is not None:
-        # Read by rayon when the library first starts its pool (the first parallel step), so it must
-        # be in the environment before any cloud steps.
+        # Read when an instance starts its pool (its first parallel step, with cloud.threads = 0),
+        # so it must be in the environment before any cloud steps.
         os.environ["RAYON_NUM_THREADS"] = str(args.threads)
     started = datetime.datetime.now().astimezone()
     load_before = os.getloadavg()

@@ -1,7 +1,8 @@
 //! What fmi2Instantiate costs for a cloud scene of 10³…10⁵ parcels: its time (median of several
-//! calls, each instance freed again), and the memory it allocates on the way (peak) and keeps
-//! (the instance), per parcel. The goal (issue O): a 10⁵-parcel scene in at most 5 ms, and memory
-//! that grows with the count only by the cloud itself.
+//! calls, each instance freed again), the memory it allocates on the way (peak) and keeps (the
+//! instance), and, for comparison, what initialization then costs (fmi2SetupExperiment, Enter- and
+//! ExitInitializationMode: the cloud is drawn there). The goal (issue O): a 10⁵-parcel scene
+//! instantiated in at most 5 ms, with memory that grows with the count only by the cloud itself.
 //!
 //! `cargo bench --bench instantiate_cost`. Prints one row per cloud size; nothing is asserted
 //! (timings belong here, not in a test).
@@ -13,7 +14,9 @@ use std::time::Instant;
 
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::description::Description;
-use particle_drag_fmu::fmi2::{fmi2FreeInstance, fmi2Instantiate};
+use particle_drag_fmu::fmi2::{
+    fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2Instantiate, fmi2SetupExperiment,
+};
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::scene::Scene;
 use particle_drag_test_support::{Log, logger};
@@ -76,13 +79,14 @@ fn main() {
         componentEnvironment: LOG.environment(),
     };
     let root = std::env::temp_dir().join(format!("pdfmu instantiate {}", std::process::id()));
-    println!("fmi2Instantiate of a drawn cloud scene (resources/scene.toml read, layout built, GUID checked,");
-    println!("cloud drawn), then fmi2FreeInstance; median of the runs; memory from a counting allocator:");
+    println!("fmi2Instantiate of a drawn cloud scene (resources/scene.toml read, layout built, GUID computed and");
+    println!("checked), then initialization (which draws the cloud) and fmi2FreeInstance; medians of the runs;");
+    println!("memory from a counting allocator, during fmi2Instantiate:");
     println!();
     println!(
-        "| parcels | runs | instantiate [ms] | of which the GUID [ms] | peak allocated [B/parcel] | kept [B/parcel] |"
+        "| parcels | runs | fmi2Instantiate [ms] | the GUID alone [ms] | peak allocated [kB] | kept [kB] | initialization [ms] |"
     );
-    println!("|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---:|---:|---:|---:|");
     for count in [1_000, 10_000, 100_000] {
         let text = scene(count);
         let dir = root.join(count.to_string()).join("resources");
@@ -92,7 +96,7 @@ fn main() {
         let layout = Layout::build(&Scene::parse("scene.toml", &text).unwrap()).unwrap();
         let guid = CString::new(Description::guid_of(&layout)).unwrap();
         let runs = if count >= 100_000 { 11 } else { 31 };
-        let (mut times, mut guid_times) = (Vec::new(), Vec::new());
+        let (mut times, mut guid_times, mut init_times) = (Vec::new(), Vec::new(), Vec::new());
         let (mut peak, mut kept) = (0usize, 0isize);
         for _ in 0..runs {
             let start = Instant::now();
@@ -101,6 +105,7 @@ fn main() {
             let before = IN_USE.load(Ordering::Relaxed);
             PEAK.store(before.max(0) as usize, Ordering::Relaxed);
             let start = Instant::now();
+            // SAFETY: valid C strings, and callbacks that outlive the instance.
             let c = unsafe {
                 fmi2Instantiate(
                     c"bench".as_ptr(),
@@ -116,6 +121,15 @@ fn main() {
             assert!(!c.is_null(), "{:?}", LOG.records());
             peak = PEAK.load(Ordering::Relaxed) - before.max(0) as usize;
             kept = IN_USE.load(Ordering::Relaxed) - before;
+            let start = Instant::now();
+            // SAFETY: a live instance.
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
+                assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+                assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+            }
+            init_times.push(start.elapsed().as_secs_f64());
+            // SAFETY: a live instance, freed once.
             unsafe { fmi2FreeInstance(c) };
         }
         let median = |v: &mut Vec<f64>| {
@@ -123,11 +137,12 @@ fn main() {
             v[v.len() / 2] * 1e3
         };
         println!(
-            "| {count} | {runs} | {:.3} | {:.4} | {:.0} | {:.0} |",
+            "| {count} | {runs} | {:.3} | {:.4} | {:.1} | {:.1} | {:.2} |",
             median(&mut times),
             median(&mut guid_times),
-            peak as f64 / count as f64,
-            kept as f64 / count as f64
+            peak as f64 / 1e3,
+            kept as f64 / 1e3,
+            median(&mut init_times)
         );
     }
     std::fs::remove_dir_all(root).ok();

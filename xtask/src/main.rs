@@ -83,7 +83,12 @@ fn check_exports(so: &Path) -> Result<(), String> {
         return Err(format!("objdump -T {} failed: {}", so.display(), String::from_utf8_lossy(&out.stderr)));
     }
     let table = String::from_utf8_lossy(&out.stdout);
-    // Defined symbols of any kind (functions, objects) in a section other than *UND*.
+    exports_verdict(&table).map_err(|why| format!("{}: {why}", so.display()))
+}
+
+/// Whether the `objdump -T` table `table` exports exactly [`EXPORTED`]: its defined symbols of
+/// any kind (functions, objects) in a section other than `*UND*`.
+fn exports_verdict(table: &str) -> Result<(), String> {
     let mut exported: Vec<&str> = table
         .lines()
         .filter(|l| (l.contains(" DF ") || l.contains(" DO ")) && !l.contains("*UND*"))
@@ -96,8 +101,7 @@ fn check_exports(so: &Path) -> Result<(), String> {
         return Ok(());
     }
     Err(format!(
-        "{} must export exactly the {} fmi2 functions: it also exports [{}] and lacks [{}]",
-        so.display(),
+        "must export exactly the {} fmi2 functions, but also exports [{}] and lacks [{}]",
         EXPORTED.len(),
         extra.join(", "),
         missing.join(", ")
@@ -246,5 +250,35 @@ fn main() -> ExitCode {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An `objdump -T` table of a library exporting `names` (and importing two libc symbols).
+    fn table(names: &[&str]) -> String {
+        let mut t = String::from("\nlibx.so:     file format elf64-x86-64\n\nDYNAMIC SYMBOL TABLE:\n");
+        t += "0000000000000000      DF *UND*\t0000000000000000 (GLIBC_2.2.5) free\n";
+        t += "0000000000000000  w   D  *UND*\t0000000000000000  Base        __gmon_start__\n";
+        for (i, n) in names.iter().enumerate() {
+            t += &format!("{:016x} g    DF .text\t0000000000000006  Base        {n}\n", 0x11000 + 16 * i);
+        }
+        t
+    }
+
+    #[test]
+    fn the_34_functions_pass_and_anything_more_or_less_is_refused_by_name() {
+        assert_eq!(exports_verdict(&table(&EXPORTED)), Ok(()));
+        let mut more = EXPORTED.to_vec();
+        more.push("callback_log");
+        let e = exports_verdict(&table(&more)).unwrap_err();
+        assert!(e.contains("also exports [callback_log] and lacks []"), "{e}");
+        let e = exports_verdict(&table(&EXPORTED[1..])).unwrap_err();
+        assert!(e.contains("lacks [fmi2GetTypesPlatform]"), "{e}");
+        // An exported data object counts too.
+        let object = table(&EXPORTED) + "0000000000020000 g    DO .data\t0000000000000008  Base        some_table\n";
+        assert!(exports_verdict(&object).unwrap_err().contains("[some_table]"));
     }
 }
