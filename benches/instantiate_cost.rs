@@ -15,7 +15,8 @@ use std::time::Instant;
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::fmi2::{
-    fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2Instantiate, fmi2SetupExperiment,
+    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2Instantiate,
+    fmi2SetupExperiment,
 };
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::scene::Scene;
@@ -65,6 +66,59 @@ fn scene(count: usize) -> String {
          [cloud.domain]\nmin = [-1.0, -1.0, -1.0]\nmax = [2.0, 2.0, 2.0]\nfaces = [\"top\", \"bottom\"]\n\
          [effects.gravity]\n"
     )
+}
+
+/// The 10⁵-parcel cloud's doStep through the C ABI, with the default threads: drag and gravity,
+/// exponential Euler at 1e-4 s (10 internal steps per doStep of 1 ms), and the default method.
+/// Only C calls that every build of the FMU has, so that two builds' binaries can be compared.
+fn do_steps(root: &std::path::Path, callbacks: &fmi2CallbackFunctions) {
+    println!();
+    println!("fmi2DoStep of 10⁵ parcels (1 ms each, after 3 unmeasured; default threads), median of 15:");
+    println!();
+    println!("| method | doStep [ms] | per parcel [ns] |");
+    println!("|---|---:|---:|");
+    for (label, solver) in [
+        ("exponential Euler, 10 internal steps", "[solver]\nmethod = \"exponential_euler\"\nstep = 1e-4\n"),
+        ("default (exponential Rosenbrock)", ""),
+    ] {
+        let text = format!("{}{solver}", scene(100_000));
+        let dir = root.join(format!("step {}", label.len())).join("resources");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("scene.toml"), &text).unwrap();
+        let location = CString::new(format!("file://{}", dir.display().to_string().replace(' ', "%20"))).unwrap();
+        let layout = Layout::build(&Scene::parse("scene.toml", &text).unwrap()).unwrap();
+        let guid = CString::new(Description::guid_of(&layout)).unwrap();
+        // SAFETY: valid C strings and callbacks that outlive the instance; the instance is live
+        // until freed at the end.
+        let mut times = unsafe {
+            let c = fmi2Instantiate(
+                c"step".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                location.as_ptr(),
+                callbacks,
+                0,
+                0,
+            );
+            assert!(!c.is_null(), "{:?}", LOG.records());
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+            let mut times = Vec::new();
+            for k in 0..18 {
+                let start = Instant::now();
+                assert_eq!(fmi2DoStep(c, k as f64 * 1e-3, 1e-3, 1), fmi2Status_fmi2OK);
+                if k >= 3 {
+                    times.push(start.elapsed().as_secs_f64());
+                }
+            }
+            fmi2FreeInstance(c);
+            times
+        };
+        times.sort_by(f64::total_cmp);
+        let median = times[times.len() / 2];
+        println!("| {label} | {:.2} | {:.0} |", median * 1e3, median / 1e5 * 1e9);
+    }
 }
 
 fn main() {
@@ -145,6 +199,7 @@ fn main() {
             median(&mut init_times)
         );
     }
+    do_steps(&root, &callbacks);
     std::fs::remove_dir_all(root).ok();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!();
