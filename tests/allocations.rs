@@ -3,22 +3,58 @@
 //! binary, so that no other test allocates while it counts.
 
 use std::alloc::{GlobalAlloc, Layout as AllocLayout, System};
+use std::cell::Cell;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
 use particle_drag_fmu::scene::Scene;
 
-/// The system allocator, counting every allocation and reallocation.
+/// The system allocator, telling apart every allocation and reallocation made while
+/// [`CLASSIFY`] is set.
 struct Counting;
 
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+/// While set, each allocation's backtrace says whose it is: rayon's job queue's (crossbeam's
+/// `Injector`, which allocates a block of 63 job slots when one fills) count in `QUEUE`, the
+/// FMU's own (any other with this crate in its backtrace) in `OURS`, with the first kept for the
+/// failure message; the rest (the test harness's thread, which allocates to print that a test
+/// runs long) in neither.
+static CLASSIFY: AtomicBool = AtomicBool::new(false);
+static QUEUE: AtomicU64 = AtomicU64::new(0);
+static OURS: AtomicU64 = AtomicU64::new(0);
+static FIRST_OURS: Mutex<String> = Mutex::new(String::new());
+
+thread_local! {
+    /// Inside the classification: its own allocations are not counted.
+    static CLASSIFYING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn counted() {
+    if CLASSIFYING.with(Cell::get) {
+        return;
+    }
+    if CLASSIFY.load(Ordering::Relaxed) {
+        CLASSIFYING.with(|c| c.set(true));
+        let trace = std::backtrace::Backtrace::force_capture().to_string();
+        if trace.contains("crossbeam_deque") {
+            QUEUE.fetch_add(1, Ordering::Relaxed);
+        } else if trace.contains("particle_drag_fmu::") {
+            OURS.fetch_add(1, Ordering::Relaxed);
+            let mut first = FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner());
+            if first.is_empty() {
+                *first = trace;
+            }
+        }
+        CLASSIFYING.with(|c| c.set(false));
+    }
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: AllocLayout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        counted();
         unsafe { System.alloc(layout) }
     }
 
@@ -27,7 +63,7 @@ unsafe impl GlobalAlloc for Counting {
     }
 
     unsafe fn realloc(&self, ptr: *mut u8, layout: AllocLayout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        counted();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -52,9 +88,9 @@ fn scene(count: usize, method: &str) -> String {
     )
 }
 
-/// Allocations in each of `steps` doSteps after `warm` doSteps, and the parcels that left during
-/// the counted ones.
-fn allocations_per_step(text: &str, threads: i32, warm: usize, steps: usize) -> (Vec<u64>, u64) {
+/// The FMU's own allocations in each of `steps` doSteps after `warm` doSteps (and after the first
+/// escape), rayon's queue's in all of them, and the parcels that left during them.
+fn allocations_per_step(text: &str, threads: i32, warm: usize, steps: usize) -> (Vec<u64>, u64, u64) {
     let layout = Arc::new(Layout::build(&Scene::parse("allocations.toml", text).unwrap()).unwrap());
     let guid = Description::guid_of(&layout);
     let mut i = Instance::new(Arc::clone(&layout), guid, false, Box::new(Quiet));
@@ -70,26 +106,40 @@ fn allocations_per_step(text: &str, threads: i32, warm: usize, steps: usize) -> 
         i.get_integer(&[escaped_vr], &mut n).unwrap();
         n[0] as u64
     };
-    for _ in 0..warm {
+    // Steady state: `warm` steps, and at least one in which parcels left (the escape path keeps
+    // its buffers from the first escape on; the cloud only shrinks, so they never grow again).
+    let mut warmed = 0;
+    while warmed < warm || escaped(&mut i) == 0 {
         let t = i.last_successful_time();
         assert_eq!(i.do_step(t, h).unwrap(), Status::Ok);
+        warmed += 1;
+        assert!(warmed < 1000, "no parcel left in 1000 steps");
     }
     let before = escaped(&mut i);
+    let queue = QUEUE.load(Ordering::Relaxed);
     let mut counts = Vec::with_capacity(steps);
     for _ in 0..steps {
         let t = i.last_successful_time();
-        let start = ALLOCATIONS.load(Ordering::Relaxed);
+        let start = OURS.load(Ordering::Relaxed);
+        CLASSIFY.store(true, Ordering::Relaxed);
         let status = i.do_step(t, h).unwrap();
-        counts.push(ALLOCATIONS.load(Ordering::Relaxed) - start);
+        CLASSIFY.store(false, Ordering::Relaxed);
+        counts.push(OURS.load(Ordering::Relaxed) - start);
         assert_eq!(status, Status::Ok);
     }
     let left = escaped(&mut i) - before;
-    (counts, left)
+    (counts, QUEUE.load(Ordering::Relaxed) - queue, left)
 }
 
 // One test function: the counter is global, so two tests running at once would count each other.
 #[test]
 fn a_cloud_do_step_allocates_nothing_in_steady_state() {
+    // The classifier sees this crate's frames (a build without symbols would pass for nothing).
+    CLASSIFY.store(true, Ordering::Relaxed);
+    let parsed = Scene::parse("probe.toml", "[model]\nname = \"Probe\"\n");
+    CLASSIFY.store(false, Ordering::Relaxed);
+    assert!(parsed.is_ok() && OURS.swap(0, Ordering::Relaxed) > 0, "the backtraces do not name particle_drag_fmu");
+    FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clear();
     on_the_calling_thread();
     on_its_own_threads();
 }
@@ -104,21 +154,26 @@ fn on_the_calling_thread() {
         (2000, "method = \"exponential_euler\"\nstep = 0.0005\n"),
         (2000, "method = \"exponential_rosenbrock\"\n"),
     ] {
-        let (counts, left) = allocations_per_step(&scene(count, method), 1, 3, 40);
+        let (counts, queue, left) = allocations_per_step(&scene(count, method), 1, 3, 40);
         assert!(left > 0, "{count} parcels, {method}: no parcel left while counting, so the escapes went untested");
-        assert!(counts.iter().all(|&c| c == 0), "{count} parcels, {method}: allocations per doStep {counts:?}");
+        let first = FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clone();
+        assert!(
+            counts.iter().all(|&c| c == 0) && queue == 0,
+            "{count} parcels, {method}: allocations per doStep {counts:?} ({queue} by a job queue); the first:\n{first}"
+        );
     }
 }
 
 fn on_its_own_threads() {
-    // Our step allocates nothing on a pool either (the chunks' results and buffers are kept);
-    // what remains is rayon's: handing the step to the pool pushes onto a crossbeam queue that
-    // allocates a block of 63 job slots when one fills (measured: 4 single allocations in 300
-    // doSteps). A per-doStep allocation of ours would show in every step.
+    // On a pool our step allocates nothing either (the chunks' results and buffers are kept); what
+    // remains is rayon's: handing the step to the pool pushes onto crossbeam's job queue, which
+    // allocates a block of job slots when one fills (measured: 3 in 200 doSteps).
     let steps = 200;
-    let (counts, left) =
+    let (counts, queue, left) =
         allocations_per_step(&scene(4000, "method = \"exponential_euler\"\nstep = 0.0005\n"), 2, 3, steps);
     assert!(left > 0, "no parcel left while counting, so the escapes went untested");
-    let total: u64 = counts.iter().sum();
-    assert!(counts.iter().all(|&c| c <= 1) && total <= steps as u64 / 32, "allocations per doStep {counts:?}");
+    let first = FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    assert!(counts.iter().all(|&c| c == 0), "our allocations per doStep on a pool {counts:?}; the first:\n{first}");
+    // Far fewer than one a step: a block serves 63 jobs.
+    assert!(queue <= steps as u64 / 10, "rayon's queue allocated {queue} times in {steps} doSteps");
 }

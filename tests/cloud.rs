@@ -418,3 +418,20 @@ fn the_cloud_is_drawn_once_when_initialization_needs_it_from_the_values_set_by_t
     i.reset().unwrap();
     assert!(matches!(i.body(), Body::Unloaded));
 }
+
+#[test]
+fn a_cloud_below_the_parallel_size_starts_no_thread() {
+    let text = polydisperse(500, 3, "");
+    let layout = Arc::new(Layout::build(&Scene::parse("test.toml", &text).unwrap()).unwrap());
+    let guid = Description::guid_of(&layout);
+    let mut i = Instance::new(layout, guid, false, Box::new(Quiet));
+    let threads = vr(&i, "cloud.threads");
+    i.set_integer(&[threads], &[2]).unwrap();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    run(&mut i, 3, 0.01);
+    assert!(get(&mut i, "cloud.mass") > 0.0);
+    // 500 parcels step and sum on the calling thread: a pool would only cost its start.
+    assert_eq!(i.worker_threads(), 0);
+}

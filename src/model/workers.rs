@@ -42,10 +42,11 @@ pub struct Workers {
 
 impl Workers {
     /// Runs `work` on a pool of `threads` threads (0: `RAYON_NUM_THREADS` if set, else one per
-    /// core), started now if there is none of that size yet; with `None` when one thread is asked
-    /// for (or the system refuses to start threads), so that `work` runs on the calling thread.
-    pub fn run<R>(&self, threads: usize, work: impl FnOnce(Option<&ThreadPool>) -> R) -> R {
-        if threads == 1 {
+    /// core), started now if there is none of that size yet; with `None` when the work is not
+    /// `parallel` (a small cloud: no pool is started for it), when one thread is asked for, or when
+    /// the system refuses to start threads, so that `work` runs on the calling thread.
+    pub fn run<R>(&self, threads: usize, parallel: bool, work: impl FnOnce(Option<&ThreadPool>) -> R) -> R {
+        if threads == 1 || !parallel {
             return work(None);
         }
         let mut slot = self.pool.lock().unwrap_or_else(PoisonError::into_inner);

@@ -10,6 +10,8 @@ use super::super::lifecycle::States;
 use super::{CallResult, Failure, Instance};
 
 impl Instance {
+    /// The freshly instantiated state with the scene's start values (fmi2Instantiate, fmi2Reset):
+    /// nothing is loaded yet.
     pub(super) fn restore_start(&mut self) {
         self.values = self.layout.variables.iter().map(|v| v.start.unwrap_or(0.0)).collect();
         self.state = States::INSTANTIATED;
@@ -36,7 +38,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Puts the particle at its initial position and velocity.
+    /// Loads the body from the values now: the particle at its initial position and velocity, or
+    /// the cloud drawn from its parameters.
     pub(super) fn load_initial_state(&mut self) -> CallResult<()> {
         self.steps = 0;
         self.loaded_from = None;

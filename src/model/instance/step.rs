@@ -6,6 +6,7 @@ use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
 use super::super::body::Body;
+use super::super::cloud::PARALLEL_FROM;
 use super::super::layout::Quantity;
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
@@ -124,9 +125,10 @@ impl Instance {
         let start = self.start_time;
         let threads = self.threads();
         let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
+        let parallel = cloud.active >= PARALLEL_FROM;
         let advanced = self
             .workers
-            .run(threads, |pool| cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start), pool));
+            .run(threads, parallel, |pool| cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start), pool));
         match advanced {
             Ok(()) => {}
             Err((parcel, e @ SolveError::Unstable { .. })) => {
