@@ -238,10 +238,8 @@ impl Instance {
                 self.check_value(var, self.values[vr])?;
             }
         }
-        // A read of an output in initialization mode may have loaded the start already.
-        if self.loaded_from.as_ref() != Some(&self.values) {
-            self.load_initial_state()?;
-        }
+        // Loads the start unless a read in initialization mode loaded it from these values already.
+        self.ensure_loaded()?;
         self.solver = self.configured_integrator();
         self.time = self.start_time;
         self.state = States::STEP_COMPLETE;
