@@ -52,18 +52,8 @@ impl Case {
     fn read(path: &str) -> Case {
         let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let scene = Scene::parse(path, &text).unwrap_or_else(|e| panic!("{e}"));
-        let e = &scene.effects;
         // A declared switch acts at its start value; an effect without a switch always acts.
-        let gravity = e.gravity.as_ref().filter(|g| g.switch != Some(false)).map(|g| vec3(g.acceleration.value));
-        let buoyancy = gravity.is_some() && matches!(e.buoyancy, Some(None) | Some(Some(true)));
-        let forces = Forces {
-            drag: e.drag,
-            slip_correction: e.slip_correction.as_ref().map(|l| l.value),
-            gravity,
-            buoyancy,
-            pressure_gradient: e.pressure_gradient,
-            added_mass: e.added_mass.as_ref().map(|c| c.value),
-        };
+        let forces = scene.effects.forces(false);
         let p = &scene.particle;
         let f = &scene.fluid;
         Case {

@@ -46,6 +46,7 @@ use particle_drag_fmu::description::Description;
 use particle_drag_fmu::fmi2::*;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::model::variables::{BaseType, Causality};
+use particle_drag_fmu::physics::effects::{AddedMass, Buoyancy, Gravity, PressureGradient, SlipCorrection};
 use particle_drag_fmu::physics::{DragLaw, Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::scene::Scene;
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, State};
@@ -144,19 +145,7 @@ impl SolverCase {
 
 /// The solver case of `scene` as written, or with every switch on (`switches_on`).
 fn solver_case(scene: &Scene, switches_on: bool) -> SolverCase {
-    let e = &scene.effects;
-    let forces = Forces {
-        drag: e.drag,
-        slip_correction: e.slip_correction.as_ref().map(|lambda| lambda.value),
-        gravity: e
-            .gravity
-            .as_ref()
-            .filter(|g| switches_on || g.switch.unwrap_or(true))
-            .map(|g| Vec3::from(g.acceleration.value)),
-        buoyancy: e.buoyancy.is_some_and(|switch| switches_on || switch.unwrap_or(true)),
-        pressure_gradient: e.pressure_gradient,
-        added_mass: e.added_mass.as_ref().map(|c| c.value),
-    };
+    let forces = scene.effects.forces(switches_on);
     let (p, f, s) = (&scene.particle, &scene.fluid, &scene.solver);
     SolverCase {
         particle: Particle { radius: p.radius.value, density: p.density.value },
@@ -371,20 +360,23 @@ fn effects_table(blocks: usize, runs: usize) {
     let drag = Forces::DRAG_ONLY;
     let effects: [(&str, Forces); 10] = [
         ("drag alone (schiller_naumann)", drag),
-        ("+ gravity", Forces { gravity: Some(g), ..drag }),
-        ("+ gravity + buoyancy", Forces { gravity: Some(g), buoyancy: true, ..drag }),
-        ("+ slip correction", Forces { slip_correction: Some(6.65e-8), ..drag }),
-        ("+ pressure gradient", Forces { pressure_gradient: true, ..drag }),
-        ("+ added mass (0.5)", Forces { added_mass: Some(0.5), ..drag }),
-        ("+ pressure gradient + added mass", Forces { pressure_gradient: true, added_mass: Some(0.5), ..drag }),
+        ("+ gravity", Forces { gravity: Some(Gravity(g)), ..drag }),
+        ("+ gravity + buoyancy", Forces { gravity: Some(Gravity(g)), buoyancy: Some(Buoyancy), ..drag }),
+        ("+ slip correction", Forces { slip_correction: Some(SlipCorrection(6.65e-8)), ..drag }),
+        ("+ pressure gradient", Forces { pressure_gradient: Some(PressureGradient), ..drag }),
+        ("+ added mass (0.5)", Forces { added_mass: Some(AddedMass(0.5)), ..drag }),
+        (
+            "+ pressure gradient + added mass",
+            Forces { pressure_gradient: Some(PressureGradient), added_mass: Some(AddedMass(0.5)), ..drag },
+        ),
         (
             "+ every effect",
             Forces {
-                gravity: Some(g),
-                buoyancy: true,
-                slip_correction: Some(6.65e-8),
-                pressure_gradient: true,
-                added_mass: Some(0.5),
+                gravity: Some(Gravity(g)),
+                buoyancy: Some(Buoyancy),
+                slip_correction: Some(SlipCorrection(6.65e-8)),
+                pressure_gradient: Some(PressureGradient),
+                added_mass: Some(AddedMass(0.5)),
                 ..drag
             },
         ),

@@ -27,6 +27,7 @@ mod fmi_loop;
 
 use fmi_sys::fmi2::*;
 use particle_drag_fmu::fmi2::*;
+use particle_drag_fmu::physics::effects::{Buoyancy, Gravity};
 use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
 
 use fmi_loop::{ok, timed_run};
@@ -36,9 +37,10 @@ use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, State};
 const GRAVITY: Vec3 = Vec3::new(0.0, 0.0, -9.80665);
 
 /// The forces of the bench: drag, and gravity with or without buoyancy. The one function that
-/// differs in the build before scenes (`BodyForces { gravity, buoyancy }` there).
+/// differs in older builds: `BodyForces { gravity, buoyancy }` before scenes, plain
+/// `gravity: Option<Vec3>, buoyancy: bool` fields before one file per effect.
 fn forces(gravity: Option<Vec3>, buoyancy: bool) -> Forces {
-    Forces { gravity, buoyancy, ..Forces::DRAG_ONLY }
+    Forces { gravity: gravity.map(Gravity), buoyancy: buoyancy.then_some(Buoyancy), ..Forces::DRAG_ONLY }
 }
 
 fn nanoseconds_per_step(kind: MethodKind, steps: usize) -> (f64, f64) {

@@ -23,6 +23,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use particle_drag_fmu::physics::effects::{AddedMass, Buoyancy, Gravity, PressureGradient};
 use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::solver::{Integrator, Method, MethodKind, Problem, SolveError, State};
 use serde::Deserialize;
@@ -113,10 +114,10 @@ struct Outcome {
 fn simulate(scene: &Scene, mut integrator: Integrator, reference: &[(Vec3, Vec3)]) -> Outcome {
     let particle = Particle { radius: scene.particle.radius, density: scene.particle.density };
     let forces = Forces {
-        gravity: scene.gravity.map(Vec3::from),
-        buoyancy: scene.buoyancy,
-        added_mass: scene.added_mass,
-        pressure_gradient: scene.pressure_gradient,
+        gravity: scene.gravity.map(|g| Gravity(Vec3::from(g))),
+        buoyancy: scene.buoyancy.then_some(Buoyancy),
+        added_mass: scene.added_mass.map(AddedMass),
+        pressure_gradient: scene.pressure_gradient.then_some(PressureGradient),
         ..Forces::DRAG_ONLY
     };
     let scale_x = reference.iter().map(|r| r.0.amax()).fold(f64::MIN_POSITIVE, f64::max);

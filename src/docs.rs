@@ -1,9 +1,12 @@
 //! Human-readable documentation generated from a scene's variable layout: the README's variable
 //! table and the FMU's `documentation/index.html`.
 
+use crate::decimal::Decimal;
 use crate::description::Description;
 use crate::model::layout::{Layout, Variable};
 use crate::model::variables::{BaseType, Causality};
+use crate::physics::EffectKind;
+use crate::physics::effects::Accepts;
 
 fn kind(v: &Variable) -> String {
     let causality = match v.causality {
@@ -48,6 +51,56 @@ pub fn variable_table_markdown(layout: &Layout) -> String {
             unit(p.variable),
             start(p.variable),
             p.variable.description.replace('#', "i")
+        );
+    }
+    out
+}
+
+/// The scene keys of every effect as a Markdown table, from what each effect declares of
+/// itself (a test keeps the README's copy equal).
+pub fn effect_table_markdown() -> String {
+    let mut out = String::from("| table | keys | force | variables |\n|---|---|---|---|\n");
+    for kind in EffectKind::ALL {
+        let spec = kind.spec();
+        let mut keys: Vec<String> = spec
+            .parameters
+            .iter()
+            .map(|p| {
+                let accepts = match p.accepts {
+                    Accepts::Finite => "",
+                    Accepts::NonNegative => " >= 0",
+                };
+                let (value, default) = if p.components == 3 {
+                    let d = p.default.map(|x| Decimal(x).to_string());
+                    (" `[x, y, z]`", format!("[{}, {}, {}]", d[0], d[1], d[2]))
+                } else {
+                    ("", Decimal(p.default[0]).to_string())
+                };
+                format!("`{}`{value}{accepts} \\[{}\\], default `{default}`", p.key, p.unit)
+            })
+            .collect();
+        let mut variables: Vec<String> = spec
+            .parameters
+            .iter()
+            .map(
+                |p| if p.components == 3 { format!("`{}.x\\|y\\|z`", p.variable) } else { format!("`{}`", p.variable) },
+            )
+            .collect();
+        if spec.switch.is_some() {
+            keys.push("`enabled` true/false (absent: always acts)".to_string());
+            variables.push(format!("`{}.enabled` if `enabled` is given", spec.key));
+        }
+        if spec.uses_fluid_acceleration {
+            variables.push("inputs `fluid.acceleration.x\\|y\\|z`".to_string());
+        }
+        let keys = if keys.is_empty() { "no keys".to_string() } else { keys.join("; ") };
+        let needs = spec.needs.map_or(String::new(), |n| format!("; needs `[effects.{n}]`"));
+        out += &format!(
+            "| `[effects.{}]` | {keys} | {}: `{}`{needs} | {} |\n",
+            spec.key,
+            spec.title,
+            spec.formula,
+            variables.join(", ")
         );
     }
     out

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use fmi_schema::fmi2::{self as schema, Fmi2ModelDescription, ScalarVariableElement};
 use particle_drag_fmu::description::{CO_SIMULATION_FLAGS, Description, default_layout, guid, model_description};
-use particle_drag_fmu::docs::variable_table_markdown;
+use particle_drag_fmu::docs::{effect_table_markdown, variable_table_markdown};
 use particle_drag_fmu::model::LogCategory;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::model::variables::{BaseType, Causality, Initial, Variability};
@@ -248,6 +248,14 @@ fn readme_variable_table_equals_the_generated_one() {
     assert!(
         root_file("README.md").contains(&variable_table_markdown(default_layout())),
         "README.md's variable table is stale: paste the output of `cargo xtask variables`"
+    );
+}
+
+#[test]
+fn readme_effect_table_equals_the_one_the_effects_declare() {
+    assert!(
+        root_file("README.md").contains(&effect_table_markdown()),
+        "README.md's effect table is stale: paste the output of `cargo xtask effects`"
     );
 }
 

@@ -10,7 +10,7 @@
 //! * the description's fixed parts: capability flags, default experiment, the enumeration's items,
 //!   the log categories, and the units in use;
 //! * the scene's fixed physics that no variable shows: the drag law, whether gravity, buoyancy and
-//!   the pressure gradient act, and the cloud as the scene fixes it (seed, lists, boxes,
+//!   the pressure gradient act (and the key of every effect newer than form 1), and the cloud as the scene fixes it (seed, lists, boxes,
 //!   truncation, domain): values only, never where the scene file wrote them;
 //! * every non-parcel variable with all its attributes, and each per-parcel template with its
 //!   first value reference, its count and its stride.
@@ -25,11 +25,16 @@ use sha2::{Digest, Sha256};
 use super::{CO_SIMULATION_FLAGS, DEFAULT_EXPERIMENT, causality, initial, variability};
 use crate::model::LogCategory;
 use crate::model::layout::{Layout, Variable};
+use crate::physics::EffectKind;
 use crate::scene::{CloudScene, Domain, ScalarSpec, VectorSpec};
 use crate::solver::MethodKind;
 
 /// The version of the canonical form. Bump it whenever the bytes written for a layout change.
 pub const CANONICAL_FORM: u64 = 1;
+
+/// The effects form 1 knew, the first of [`EffectKind::ALL`]: of these only the three whose
+/// presence no variable may show are hashed (as flags); every later effect by its key.
+const FORM_1_EFFECTS: usize = 5;
 
 /// The SHA-256 of a canonical form as it is written.
 struct Canonical(Sha256);
@@ -218,9 +223,14 @@ pub fn guid_of(layout: &Layout) -> String {
         }
     }
     h.text(layout.drag.name());
-    h.flag(layout.gravity);
-    h.flag(layout.buoyancy);
-    h.flag(layout.pressure_gradient);
+    // Form 1 holds these three as flags; every effect after the first five of the list is
+    // held by its key, so that a new effect needs no change here.
+    h.flag(layout.has_effect(EffectKind::Gravity));
+    h.flag(layout.has_effect(EffectKind::Buoyancy));
+    h.flag(layout.has_effect(EffectKind::PressureGradient));
+    for e in layout.effects.iter().filter(|e| e.kind as usize >= FORM_1_EFFECTS) {
+        h.text(e.kind.spec().key);
+    }
     h.option(layout.cloud.as_ref(), Canonical::cloud);
     h.u64(layout.variables.len() as u64);
     for v in &layout.variables {
@@ -237,4 +247,17 @@ pub fn guid_of(layout: &Layout) -> String {
     let digest = h.0.finalize();
     let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
     format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_effects_of_form_1_are_the_first_of_the_list() {
+        // A new effect goes after these; inserting one before them would change every GUID
+        // without a new form.
+        let keys: Vec<&str> = EffectKind::ALL[..FORM_1_EFFECTS].iter().map(|k| k.spec().key).collect();
+        assert_eq!(keys, ["gravity", "buoyancy", "pressure_gradient", "added_mass", "slip_correction"]);
+    }
 }

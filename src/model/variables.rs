@@ -113,6 +113,11 @@ impl Unit {
         Unit::KilogramPerSecond,
     ];
 
+    /// The unit whose symbol is `symbol`.
+    pub fn from_symbol(symbol: &str) -> Option<Unit> {
+        Unit::ALL.into_iter().find(|u| u.symbol() == symbol)
+    }
+
     /// The unit's name in the model description.
     pub const fn symbol(self) -> &'static str {
         match self {

@@ -4,13 +4,13 @@
 //! allocation. Units are SI throughout (m, s, kg).
 
 pub mod drag;
+pub mod effects;
 pub mod fluid;
-pub mod forces;
 pub mod particle;
 pub mod vector;
 
 pub use drag::{DragEvaluation, DragLaw, DragModel};
+pub use effects::{EffectKind, Forces, Linearised};
 pub use fluid::Fluid;
-pub use forces::{Forces, Linearised};
 pub use particle::Particle;
 pub use vector::{Vec3, safe_norm};

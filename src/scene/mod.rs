@@ -12,6 +12,7 @@
 
 pub mod cloud;
 mod domain;
+pub mod effects;
 mod error;
 pub mod sampling;
 pub mod schema;
@@ -20,10 +21,10 @@ use std::ops::Range;
 
 pub use cloud::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 pub use domain::Domain;
+pub use effects::{DeclaredEffect, Effects};
 pub use error::SceneError;
 use error::Source;
 
-use crate::physics::DragLaw;
 use crate::solver::MethodKind;
 
 /// The scene of the default `ParticleDrag.fmu`: drag, with gravity and buoyancy switchable by
@@ -87,40 +88,6 @@ pub struct SolverStart {
     pub tolerance: Located<f64>,
     /// Fixed internal step \[s\] (default 0: one per communication step).
     pub step: Located<f64>,
-}
-
-/// Gravity, as the scene declares it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GravityEffect {
-    /// Start value of `gravity.x|y|z` \[m/s²\] (default standard gravity along −z).
-    pub acceleration: Located<[f64; 3]>,
-    /// Start value of the `gravity.enabled` parameter, when the scene declares one.
-    pub switch: Option<bool>,
-}
-
-/// The effects a scene calls for. Drag always acts; everything else only where declared.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Effects {
-    /// The drag law.
-    pub drag: DragLaw,
-    /// m·g.
-    pub gravity: Option<GravityEffect>,
-    /// −ρf·V·g (needs gravity); the start value of `buoyancy.enabled` when it is switchable.
-    pub buoyancy: Option<Option<bool>>,
-    /// ρf·V·Du_f/Dt.
-    pub pressure_gradient: bool,
-    /// C_vm·ρf·V·(Du_f/Dt − dv/dt): the start value of `added_mass.coefficient`.
-    pub added_mass: Option<Located<f64>>,
-    /// Drag divided by the Cunningham factor: the start value of
-    /// `slip_correction.mean_free_path` \[m\].
-    pub slip_correction: Option<Located<f64>>,
-}
-
-impl Effects {
-    /// Whether the scene needs the fluid acceleration Du_f/Dt (inputs `fluid.acceleration.*`).
-    pub fn needs_fluid_acceleration(&self) -> bool {
-        self.pressure_gradient || self.added_mass.is_some()
-    }
 }
 
 /// The cloud aggregates a scene asks for.
@@ -225,13 +192,6 @@ pub struct Scene {
     /// The outputs.
     pub outputs: Outputs,
 }
-
-/// Standard gravity \[m/s²\], the default of `effects.gravity.acceleration` along −z.
-pub const STANDARD_GRAVITY: f64 = 9.80665;
-/// The default added-mass coefficient: a sphere in potential flow.
-pub const DEFAULT_ADDED_MASS_COEFFICIENT: f64 = 0.5;
-/// The default mean free path \[m\]: air at 20 °C and 1 atm.
-pub const DEFAULT_MEAN_FREE_PATH: f64 = 6.65e-8;
 
 /// `name` as an item of `items`, or an error listing them.
 fn item<T: Copy>(
@@ -412,41 +372,7 @@ impl Scene {
             step: Located::new(s.step, 0.0),
         };
 
-        let e = raw.effects;
-        let drag = item(
-            &source,
-            "effects.drag.law",
-            e.drag.and_then(|d| d.law),
-            DragLaw::SchillerNaumann,
-            &DragLaw::ALL,
-            DragLaw::name,
-        )?;
-        let gravity = e.gravity.map(|g| {
-            let g = g.into_inner();
-            GravityEffect {
-                acceleration: Located::new(g.acceleration, [0.0, 0.0, -STANDARD_GRAVITY]),
-                switch: g.enabled,
-            }
-        });
-        if let Some(b) = &e.buoyancy
-            && gravity.is_none()
-        {
-            return Err(source.error(
-                Some(b.span()),
-                "effects.buoyancy",
-                "buoyancy (-rho_f*V*g) needs gravity: add an [effects.gravity] table",
-            ));
-        }
-        let effects = Effects {
-            drag,
-            gravity,
-            buoyancy: e.buoyancy.map(|b| b.into_inner().enabled),
-            pressure_gradient: e.pressure_gradient.is_some(),
-            added_mass: e.added_mass.map(|a| Located::new(a.into_inner().coefficient, DEFAULT_ADDED_MASS_COEFFICIENT)),
-            slip_correction: e
-                .slip_correction
-                .map(|s| Located::new(s.into_inner().mean_free_path, DEFAULT_MEAN_FREE_PATH)),
-        };
+        let effects = effects::effects(&source, raw.effects)?;
 
         let outputs = outputs(&source, raw.outputs, cloud.as_ref())?;
 

@@ -2,6 +2,8 @@
 //! unknown keys refused, every number kept with its place in the file for the checks that
 //! follow ([`super::Scene::parse`]).
 
+use std::collections::BTreeMap;
+
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -28,7 +30,7 @@ pub struct SceneFile {
     pub solver: SolverSection,
     /// `[effects.*]`: what acts on the particle besides drag, and which drag law.
     #[serde(default)]
-    pub effects: EffectsSection,
+    pub effects: EffectTables,
     /// `[outputs]`: which outputs the FMU has.
     pub outputs: Option<Spanned<OutputsSection>>,
 }
@@ -81,70 +83,12 @@ pub struct SolverSection {
     pub step: Option<Number>,
 }
 
-/// `[effects]`: one optional table per effect.
-#[derive(Clone, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EffectsSection {
-    /// `[effects.drag]`: the drag law (drag always acts).
-    pub drag: Option<DragSection>,
-    /// `[effects.gravity]`.
-    pub gravity: Option<Spanned<GravitySection>>,
-    /// `[effects.buoyancy]`.
-    pub buoyancy: Option<Spanned<SwitchSection>>,
-    /// `[effects.pressure_gradient]`.
-    pub pressure_gradient: Option<Spanned<EmptySection>>,
-    /// `[effects.added_mass]`.
-    pub added_mass: Option<Spanned<AddedMassSection>>,
-    /// `[effects.slip_correction]`.
-    pub slip_correction: Option<Spanned<SlipCorrectionSection>>,
-}
+/// One `[effects.<name>]` table: its keys and values, each with its place in the file. What
+/// the keys may be is the effect's to say ([`super::effects`]).
+pub type EffectTable = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 
-/// `[effects.drag]`.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DragSection {
-    /// An item name of [`crate::physics::DragLaw`].
-    pub law: Option<Spanned<String>>,
-}
-
-/// `[effects.gravity]`.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GravitySection {
-    /// g \[m/s²\]; the start value of the `gravity.x|y|z` parameters.
-    pub acceleration: Option<Vector>,
-    /// When given, the FMU has a Boolean parameter `gravity.enabled` with this start value.
-    pub enabled: Option<bool>,
-}
-
-/// A table whose one optional key declares a Boolean `<effect>.enabled` parameter.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SwitchSection {
-    /// When given, the FMU has a Boolean parameter `<effect>.enabled` with this start value.
-    pub enabled: Option<bool>,
-}
-
-/// A table with no keys: the effect has no parameters.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EmptySection {}
-
-/// `[effects.added_mass]`.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AddedMassSection {
-    /// C_vm, the start value of `added_mass.coefficient` (default 0.5: a sphere).
-    pub coefficient: Option<Number>,
-}
-
-/// `[effects.slip_correction]`.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SlipCorrectionSection {
-    /// λ \[m\], the start value of `slip_correction.mean_free_path` (default 6.65e-8 m).
-    pub mean_free_path: Option<Number>,
-}
+/// `[effects]`: one optional table per effect, by name.
+pub type EffectTables = BTreeMap<Spanned<String>, Spanned<EffectTable>>;
 
 /// `[outputs]`: the groups of outputs the FMU has. Without the table every output is there;
 /// with it, exactly the ones listed.

@@ -1,6 +1,10 @@
 //! Scene files: defaults, names, the rules between effects, and errors that say where.
 
 use super::*;
+use crate::physics::DragLaw;
+use crate::physics::EffectKind::{AddedMass, Buoyancy, Gravity, PressureGradient, SlipCorrection};
+use crate::physics::effects::added_mass::DEFAULT_ADDED_MASS_COEFFICIENT;
+use crate::physics::effects::gravity::STANDARD_GRAVITY;
 
 fn parse(text: &str) -> Result<Scene, SceneError> {
     Scene::parse("test.toml", text)
@@ -11,11 +15,12 @@ fn the_default_scene_is_valid_and_declares_the_switchable_gravity_and_buoyancy_o
     let scene = Scene::default_scene();
     assert_eq!(scene.name, "ParticleDrag");
     assert_eq!(scene.effects.drag, DragLaw::SchillerNaumann);
-    let g = scene.effects.gravity.as_ref().expect("gravity is declared");
-    assert_eq!(g.acceleration.value, [0.0, 0.0, -STANDARD_GRAVITY]);
+    let g = scene.effects.get(Gravity).expect("gravity is declared");
+    assert_eq!(g.parameters[0].value, [0.0, 0.0, -STANDARD_GRAVITY]);
     assert_eq!(g.switch, Some(false));
-    assert_eq!(scene.effects.buoyancy, Some(Some(false)));
-    assert!(!scene.effects.pressure_gradient && scene.effects.added_mass.is_none());
+    assert_eq!(scene.effects.get(Buoyancy).map(|b| b.switch), Some(Some(false)));
+    assert!(!scene.effects.has(PressureGradient) && !scene.effects.has(AddedMass));
+    assert_eq!(scene.effects.declared.len(), 2);
     assert_eq!(scene.outputs, Outputs::ALL);
 }
 
@@ -28,7 +33,7 @@ fn a_minimal_scene_takes_the_documented_defaults() {
     assert_eq!(scene.particle.density.value, 2650.0);
     assert_eq!(scene.solver.method, MethodKind::ExponentialRosenbrock);
     assert_eq!(scene.solver.tolerance.value, 1e-9);
-    assert!(scene.effects.gravity.is_none() && scene.effects.buoyancy.is_none());
+    assert!(scene.effects.declared.is_empty());
     assert_eq!(scene.fluid.density.span, None);
 }
 
@@ -41,11 +46,14 @@ fn effects_take_their_parameters_and_defaults() {
     .unwrap();
     let e = &scene.effects;
     assert_eq!(e.drag, DragLaw::Stokes);
-    assert_eq!(e.gravity.as_ref().unwrap().switch, None);
-    assert_eq!(e.buoyancy, Some(None));
-    assert!(e.pressure_gradient && e.needs_fluid_acceleration());
-    assert_eq!(e.added_mass.as_ref().unwrap().value, DEFAULT_ADDED_MASS_COEFFICIENT);
-    assert_eq!(e.slip_correction.as_ref().unwrap().value, 1e-7);
+    assert_eq!(e.get(Gravity).unwrap().switch, None);
+    assert_eq!(e.get(Buoyancy).map(|b| b.switch), Some(None));
+    assert!(e.has(PressureGradient) && e.needs_fluid_acceleration());
+    assert_eq!(e.get(AddedMass).unwrap().parameters[0].value, [DEFAULT_ADDED_MASS_COEFFICIENT]);
+    assert_eq!(e.get(SlipCorrection).unwrap().parameters[0].value, [1e-7]);
+    // In the list's order, whatever the file's.
+    let kinds: Vec<_> = e.declared.iter().map(|d| d.kind).collect();
+    assert_eq!(kinds, [Gravity, Buoyancy, PressureGradient, AddedMass, SlipCorrection]);
 }
 
 #[test]
@@ -95,6 +103,19 @@ fn bad_scenes_are_refused_with_the_file_the_line_and_the_key() {
         "effects.added_mass.coefficent",
         "unknown field",
     );
+    // What an effect's spec does not offer, it refuses: a switch, a key, a type.
+    let effect = |body: &str| format!("[model]\nname = \"A\"\n[effects.gravity]\n{body}");
+    refused(&effect("[effects.added_mass]\nenabled = true\n"), 5, "effects.added_mass.enabled", "`coefficient`");
+    refused(&effect("[effects.pressure_gradient]\nc = 1.0\n"), 5, "effects.pressure_gradient.c", "has no keys");
+    refused(&effect("acceleration = [0.0, -9.8]\n"), 4, "effects.gravity.acceleration", "");
+    refused(&effect("enabled = \"yes\"\n"), 4, "effects.gravity.enabled", "invalid type");
+    refused(
+        &effect("[effects.added_mass]\ncoefficient = \"half\"\n"),
+        5,
+        "effects.added_mass.coefficient",
+        "invalid type",
+    );
+    refused(&effect("[effects.drag]\nlow = \"stokes\"\n"), 5, "effects.drag.low", "`law`");
 }
 
 #[test]

@@ -236,6 +236,7 @@ impl Method for ExponentialRosenbrock {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::effects::{Buoyancy, Gravity};
     use crate::physics::{Forces, Particle};
     use crate::solver::test_support::{air, decelerating_speed};
 
@@ -307,7 +308,7 @@ mod tests {
         let particle = sand(0.1e-6);
         let fluid = air();
         let g = Vec3::new(0.0, 0.0, -9.80665);
-        let body = Forces { gravity: Some(g), buoyancy: true, ..Forces::DRAG_ONLY };
+        let body = Forces { gravity: Some(Gravity(g)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
         let problem = Problem::new(&particle, &fluid, &body, Vec3::zeros());
         let tau = particle.stokes_time(fluid.viscosity);
         let h = 1e9 * tau;

@@ -206,6 +206,7 @@ impl Method for FixedStep {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::effects::Gravity;
     use crate::physics::{Forces, Particle};
     use crate::solver::test_support::{air, decelerating_speed, observed_orders};
 
@@ -264,7 +265,7 @@ mod tests {
     fn thrown_grain() -> (Problem, State) {
         let mut fluid = air();
         fluid.velocity = Vec3::new(0.3, -0.2, 0.4);
-        let gravity = Forces { gravity: Some(Vec3::new(0.0, 0.0, -9.80665)), ..Forces::DRAG_ONLY };
+        let gravity = Forces { gravity: Some(Gravity(Vec3::new(0.0, 0.0, -9.80665))), ..Forces::DRAG_ONLY };
         let problem = Problem::new(&Particle { radius: 50e-6, density: 2650.0 }, &fluid, &gravity, Vec3::zeros());
         (problem, State { position: Vec3::new(0.1, 0.2, 0.3), velocity: Vec3::new(1.0, 0.5, -0.5) })
     }

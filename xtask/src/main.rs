@@ -5,6 +5,7 @@
 //! cargo xtask scene FILE... [--plain]     build each scene file into target/fmu/<model name>.fmu
 //! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
 //! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
+//! cargo xtask effects                     print the effects' scene keys (Markdown, from their specs)
 //! ```
 //!
 //! Every FMU holds the same shared library, named after the scene's model name (as FMI requires:
@@ -232,18 +233,23 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let plain = args.iter().any(|a| a == "--plain");
     let files: Vec<PathBuf> = args.iter().skip(1).filter(|a| !a.starts_with("--")).map(PathBuf::from).collect();
-    let result =
-        match args.first().map(String::as_str) {
-            Some("package") => package(&[PathBuf::from(DEFAULT_SCENE_FILE)], plain),
-            Some("scene") if !files.is_empty() => package(&files, plain),
-            Some("description") => write_descriptions(),
-            Some("variables") => {
-                let path = files.first().cloned().unwrap_or_else(|| PathBuf::from(DEFAULT_SCENE_FILE));
-                load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
-            }
-            _ => Err("usage: cargo xtask package [--plain] | scene FILE... [--plain] | description | variables [FILE]"
-                .into()),
-        };
+    let result = match args.first().map(String::as_str) {
+        Some("package") => package(&[PathBuf::from(DEFAULT_SCENE_FILE)], plain),
+        Some("scene") if !files.is_empty() => package(&files, plain),
+        Some("description") => write_descriptions(),
+        Some("effects") => {
+            print!("{}", docs::effect_table_markdown());
+            Ok(())
+        }
+        Some("variables") => {
+            let path = files.first().cloned().unwrap_or_else(|| PathBuf::from(DEFAULT_SCENE_FILE));
+            load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
+        }
+        _ => Err(
+            "usage: cargo xtask package [--plain] | scene FILE... [--plain] | description | variables [FILE] | effects"
+                .into(),
+        ),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -51,18 +51,10 @@ impl Coupling {
         let e = problem.drag.evaluate(&w);
         let drag = -e.coefficient * w;
         let acceleration = problem.acceleration(&v, 0.0);
-        let volume_density = fluid.density * particle.volume();
-        let mut coupled = drag;
-        if forces.pressure_gradient {
-            coupled += volume_density * a_f;
-        }
-        if let Some(c) = forces.added_mass {
-            coupled += c * volume_density * (a_f - acceleration);
-        }
         Coupling {
             drag,
             reynolds: e.reynolds,
-            coupled,
+            coupled: forces.coupled(particle, fluid, a_f, drag, acceleration),
             coefficient: e.coefficient * (1.0 + e.anisotropy()),
             acceleration,
         }

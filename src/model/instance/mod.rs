@@ -302,20 +302,17 @@ impl Instance {
         }
     }
 
-    /// The forces acting, as the scene declares them and the parameters set them now.
+    /// The forces acting, as the scene declares them and the parameters set them now: every
+    /// declared effect whose switch (if it has one) is on, built from its parameters' values.
     pub fn forces(&self) -> Forces {
-        let layout = &self.layout;
-        let switched = |quantity| self.quantity(quantity, 0).is_none_or(|on| on != 0.0);
-        let gravity = (layout.gravity && switched(Quantity::GravityEnabled))
-            .then(|| self.vector(Quantity::Gravity).expect("a scene with gravity has gravity.x|y|z"));
-        Forces {
-            drag: layout.drag,
-            slip_correction: self.quantity(Quantity::MeanFreePath, 0),
-            gravity,
-            buoyancy: layout.buoyancy && switched(Quantity::BuoyancyEnabled),
-            pressure_gradient: layout.pressure_gradient,
-            added_mass: self.quantity(Quantity::AddedMassCoefficient, 0),
+        let mut forces = Forces::drag(self.layout.drag);
+        for e in &self.layout.effects {
+            if e.switch.is_some_and(|vr| self.values[vr as usize] == 0.0) {
+                continue;
+            }
+            forces.add(e.kind, &self.values[e.parameters.start as usize..e.parameters.end as usize]);
         }
+        forces
     }
 
     /// The fluid acceleration a_f over the next step: the fluid velocity's input derivative

@@ -71,12 +71,12 @@ impl Instance {
         Coupling::of(&cloud.particle_of(i), v, &self.fluid(), &self.forces(), self.fluid_acceleration())
     }
 
-    /// The value of `quantity`, component `c`, of `parcel` for a per-parcel one: the value
-    /// last set for an input or a parameter, else computed from the body. `cache` holds what one
+    /// The value of `vr`, which holds `quantity`, component `c`, of `parcel` for a per-parcel
+    /// one: the value last set for an input or a parameter, else computed from the body. `cache` holds what one
     /// call computes once for several outputs: the drag outputs and the cloud's.
-    fn output(&self, quantity: Quantity, c: usize, parcel: Option<usize>, cache: &mut Cache) -> f64 {
+    fn output(&self, vr: u32, quantity: Quantity, c: usize, parcel: Option<usize>, cache: &mut Cache) -> f64 {
         let Some(computed) = quantity.computed() else {
-            return self.quantity(quantity, c).expect("the layout holds the quantity it names");
+            return self.values[vr as usize];
         };
         match &self.body {
             Body::Particle(motion) => self.particle_output(motion, computed, c, cache),
@@ -154,7 +154,7 @@ impl Instance {
         let mut cache = Cache::default();
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             let entry = self.variable(vr, base)?;
-            let value = self.output(entry.variable.quantity, entry.variable.component, entry.parcel, &mut cache);
+            let value = self.output(vr, entry.variable.quantity, entry.variable.component, entry.parcel, &mut cache);
             if !value.is_finite() {
                 let velocity = match &self.body {
                     Body::Particle(motion) => format!("velocity {} m/s, ", Decimals(motion.velocity.as_slice())),

@@ -16,8 +16,9 @@ mod parcels;
 mod quantity;
 
 use std::borrow::Cow;
+use std::ops::Range;
 
-use crate::physics::DragLaw;
+use crate::physics::{DragLaw, EffectKind};
 use crate::scene::{CloudScene, Domain};
 
 use super::variables::{BaseType, Causality, Initial, Unit, Variability};
@@ -65,12 +66,8 @@ pub struct Layout {
     pub description: String,
     /// The drag law (fixed by the scene, not a parameter).
     pub drag: DragLaw,
-    /// Whether gravity acts at all (switchable or not).
-    pub gravity: bool,
-    /// Whether buoyancy acts at all (switchable or not).
-    pub buoyancy: bool,
-    /// Whether the pressure-gradient force acts.
-    pub pressure_gradient: bool,
+    /// The effects the scene declares (switchable or not), in [`EffectKind`] order.
+    pub effects: Vec<EffectVariables>,
     /// The cloud, in a cloud scene: what its parcels are drawn from.
     pub cloud: Option<CloudScene>,
     /// Every variable but the per-parcel ones, indexed by value reference.
@@ -80,6 +77,17 @@ pub struct Layout {
     blocks: Vec<ParcelBlock>,
     /// The value reference of each quantity's first component, by [`Quantity`] position.
     offsets: [Option<u32>; Quantity::ALL.len()],
+}
+
+/// One effect the scene declares, and the value references of its variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EffectVariables {
+    /// Which.
+    pub kind: EffectKind,
+    /// Its `<effect>.enabled` parameter, if the scene makes it switchable.
+    pub switch: Option<u32>,
+    /// Its parameters' components, one after another ([`crate::physics::effects::Effect::from_values`]'s order).
+    pub parameters: Range<u32>,
 }
 
 /// Where a value reference points: a variable, and the parcel (from 0) for a per-parcel one.
@@ -92,7 +100,13 @@ pub struct Entry<'a> {
 }
 
 impl Layout {
-    /// The value reference of `quantity`'s first component, if the scene has it.
+    /// Whether the scene declares the effect `kind`.
+    pub fn has_effect(&self, kind: EffectKind) -> bool {
+        self.effects.iter().any(|e| e.kind == kind)
+    }
+
+    /// The value reference of `quantity`'s first component, if the scene has it (never for a
+    /// [`Quantity::shared`] one).
     pub fn vr(&self, quantity: Quantity) -> Option<u32> {
         self.offsets[quantity.index()]
     }

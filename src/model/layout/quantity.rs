@@ -55,16 +55,14 @@ quantities! {
     InitialPosition: 3, None;
     /// Parameter: velocity at the start time \[m/s\].
     InitialVelocity: 3, None;
-    /// Parameter: whether gravity acts (a switchable gravity).
-    GravityEnabled: 1, None;
-    /// Parameter: gravitational acceleration g \[m/s²\].
-    Gravity: 3, None;
-    /// Parameter: whether buoyancy acts (a switchable buoyancy).
-    BuoyancyEnabled: 1, None;
-    /// Parameter: added-mass coefficient C_vm \[1\].
-    AddedMassCoefficient: 1, None;
-    /// Parameter: mean free path λ of the slip correction \[m\].
-    MeanFreePath: 1, None;
+    /// Parameter: whether an effect acts (`<effect>.enabled`, a switchable effect). Every
+    /// effect's variables share the `Effect*` quantities: the layout's list of declared effects
+    /// says which are whose ([`super::EffectVariables`]).
+    EffectSwitch: 1, None;
+    /// Parameter: a scalar parameter of an effect.
+    EffectScalar: 1, None;
+    /// Parameter: a vector parameter of an effect.
+    EffectVector: 3, None;
     /// Parameter: the integration method (enumeration `SolverMethod`).
     SolverMethod: 1, None;
     /// Parameter: relative tolerance of the error-controlled methods.
@@ -217,6 +215,12 @@ impl Quantity {
             Face::Bottom => Quantity::EscapedBottom,
             Face::Top => Quantity::EscapedTop,
         }
+    }
+
+    /// Whether several variables hold this quantity: the effects', which the layout's list of
+    /// declared effects places ([`super::Layout::effects`]), never [`super::Layout::vr`].
+    pub const fn shared(self) -> bool {
+        matches!(self, Quantity::EffectSwitch | Quantity::EffectScalar | Quantity::EffectVector)
     }
 
     /// The quantity's position in [`Quantity::ALL`] (declaration order, which a test holds).

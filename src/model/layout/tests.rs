@@ -44,6 +44,36 @@ fn a_scene_lists_only_what_it_calls_for() {
 }
 
 #[test]
+fn every_effect_declares_its_switch_then_its_parameters_with_their_units() {
+    use crate::physics::EffectKind;
+    let text = "[model]\nname = \"All\"\n[effects.slip_correction]\n[effects.added_mass]\n\
+                [effects.pressure_gradient]\n[effects.buoyancy]\nenabled = true\n[effects.gravity]\nenabled = false\n";
+    let layout = Layout::build(&Scene::parse("all.toml", text).unwrap()).unwrap();
+    assert_eq!(layout.effects.iter().map(|e| e.kind).collect::<Vec<_>>(), EffectKind::ALL);
+    for e in &layout.effects {
+        let spec = e.kind.spec();
+        if let Some(vr) = e.switch {
+            assert_eq!(layout.variables[vr as usize].name, format!("{}.enabled", spec.key));
+        }
+        let mut vr = e.parameters.start as usize;
+        for p in spec.parameters {
+            for c in 0..p.components {
+                let v = &layout.variables[vr];
+                assert!(v.name.starts_with(p.variable), "{} for {}", v.name, p.variable);
+                assert_eq!((v.component, v.start), (c, Some(p.default[c])), "{}", v.name);
+                assert_eq!(v.unit.map(|u| u.symbol()), Some(p.unit), "{}", v.name);
+                vr += 1;
+            }
+        }
+        assert_eq!(vr, e.parameters.end as usize, "{}", spec.key);
+    }
+    // The shared quantities are found through the effects, never through vr().
+    assert_eq!(layout.vr(Quantity::EffectScalar), None);
+    // Switched off at the start: gravity does not act, and buoyancy with it adds nothing.
+    assert!(layout.variables.iter().any(|v| v.name == "gravity.enabled" && v.start == Some(0.0)));
+}
+
+#[test]
 fn a_cloud_puts_its_per_parcel_variables_last_at_offset_plus_stride_times_parcel() {
     let text = "[model]\nname = \"C\"\n[cloud]\ncount = 4\n\
                 radius = { lognormal = { median = 3e-5, geometric_std = 1.5 } }\n[cloud.domain]\n\

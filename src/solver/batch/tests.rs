@@ -2,6 +2,7 @@
 
 use super::kernel::phi_1_2;
 use super::*;
+use crate::physics::effects::{Buoyancy, Gravity};
 use crate::physics::{Fluid, Forces, Particle as Sphere};
 use crate::solver::phi::{SERIES_LIMIT, phi_1_to_5};
 
@@ -123,7 +124,7 @@ fn water() -> Fluid {
 /// 1 to 8000 kg/m³, so sand, droplets and bubbles), under drag, gravity and buoyancy in a
 /// fluid that accelerates at `a_f`, with random positions and slips up to `slip` m/s.
 fn random_cloud(rng: &mut Lcg, law: DragLaw, fluid: &Fluid, a_f: Vec3, n: usize, slip: f64) -> Cloud {
-    let forces = Forces { drag: law, gravity: Some(GRAVITY), buoyancy: true, ..Forces::DRAG_ONLY };
+    let forces = Forces { drag: law, gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
     let mut cloud = Cloud::new(law, fluid.velocity, a_f);
     for _ in 0..n {
         let sphere = Sphere { radius: rng.log_between(1e-7, 2e-3), density: rng.log_between(1.0, 8000.0) };
@@ -281,7 +282,7 @@ fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit()
     // A still fluid, so that a slip of 1e-300 is representable as the velocity itself.
     let fluid = Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 };
     let sphere = Sphere { radius: 50e-6, density: 2650.0 };
-    let gravity = Forces { gravity: Some(GRAVITY), buoyancy: true, ..Forces::DRAG_ONLY };
+    let gravity = Forces { gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
     for law in DragLaw::ALL {
         let problem = Problem::new(&sphere, &fluid, &Forces { drag: law, ..gravity }, Vec3::zeros());
         let no_forcing = Problem { forcing: Vec3::zeros(), ..problem };

@@ -4,7 +4,7 @@
 use crate::scene::{CloudScene, Domain, Face, ScalarSpec, Scene, SceneError, VectorSpec};
 
 use super::super::super::variables::{BaseType, Causality, Unit};
-use super::super::Quantity;
+use super::super::{EffectVariables, Quantity};
 use super::{Builder, Declaration};
 
 /// The cloud's parameters, in layout order.
@@ -161,6 +161,7 @@ pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> R
 pub(super) fn declare_cloud_outputs(
     b: &mut Builder,
     cloud: &CloudScene,
+    effects: &[EffectVariables],
     drag_depends: &[u32],
 ) -> Result<(), SceneError> {
     use Causality::Output;
@@ -175,7 +176,9 @@ pub(super) fn declare_cloud_outputs(
     };
     let mut coupled = drag_depends.to_vec();
     coupled.extend(b.vrs(Quantity::FluidAcceleration));
-    coupled.extend(b.vrs(Quantity::AddedMassCoefficient));
+    for e in effects.iter().filter(|e| e.kind.spec().changes_fluid_force) {
+        coupled.extend(e.parameters.clone());
+    }
     let list: Vec<(bool, Declaration, &[u32])> = vec![
         (
             outputs.count,

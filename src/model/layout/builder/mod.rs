@@ -4,7 +4,8 @@
 use std::ops::Range;
 
 use crate::decimal::Decimal;
-use crate::scene::{Domain, Located, Scene, SceneError};
+use crate::physics::effects::Accepts;
+use crate::scene::{DeclaredEffect, Domain, Located, Scene, SceneError};
 use crate::solver::MethodKind;
 
 mod cloud;
@@ -13,7 +14,7 @@ use super::super::cloud::PARALLEL_FROM;
 
 use super::super::variables::{BaseType, Causality, Initial, Unit, Variability};
 use super::parcels::ParcelBlock;
-use super::{Layout, Quantity, Variable};
+use super::{EffectVariables, Layout, Quantity, Variable};
 use cloud::{CLOUD_PARAMETERS, declare_cloud_outputs, declare_cloud_parameters, declare_parcel_outputs};
 
 /// The most threads `cloud.threads` may ask for.
@@ -35,7 +36,7 @@ struct Start {
     values: Vec<f64>,
     span: Option<Range<usize>>,
     /// The scene key, for messages.
-    key: &'static str,
+    key: String,
 }
 
 /// How one quantity is declared.
@@ -85,24 +86,32 @@ impl Declaration {
 
     /// A scalar start value from the scene, checked against the domain; `key` is where the
     /// scene writes it.
-    fn start(self, value: &Located<f64>, key: &'static str) -> Self {
-        Declaration { start: Some(Start { values: vec![value.value], span: value.span.clone(), key }), ..self }
+    fn start(self, value: &Located<f64>, key: &str) -> Self {
+        self.start_values(&Located { value: vec![value.value], span: value.span.clone() }, key)
     }
 
     /// A vector start value from the scene.
-    fn start3(self, value: &Located<[f64; 3]>, key: &'static str) -> Self {
-        Declaration { start: Some(Start { values: value.value.to_vec(), span: value.span.clone(), key }), ..self }
+    fn start3(self, value: &Located<[f64; 3]>, key: &str) -> Self {
+        self.start_values(&Located { value: value.value.to_vec(), span: value.span.clone() }, key)
+    }
+
+    /// Start values per component from the scene.
+    fn start_values(self, value: &Located<Vec<f64>>, key: &str) -> Self {
+        let start = Start { values: value.value.clone(), span: value.span.clone(), key: key.to_string() };
+        Declaration { start: Some(start), ..self }
     }
 
     /// A start value the scene does not write (a default of the model).
     fn fixed_start(self, values: Vec<f64>) -> Self {
-        Declaration { start: Some(Start { values, span: None, key: "" }), ..self }
+        Declaration { start: Some(Start { values, span: None, key: String::new() }), ..self }
     }
 }
 
 impl Builder<'_> {
     fn declare(&mut self, d: Declaration) -> Result<(), SceneError> {
-        self.offsets[d.quantity.index()] = Some(self.variables.len() as u32);
+        if !d.quantity.shared() {
+            self.offsets[d.quantity.index()] = Some(self.variables.len() as u32);
+        }
         let variables = self.variables_of(d)?;
         self.variables.extend(variables);
         Ok(())
@@ -228,70 +237,9 @@ impl Layout {
             None => declare_particle(&mut b, scene)?,
             Some(cloud) => declare_cloud_parameters(&mut b, cloud)?,
         }
-        if let Some(gravity) = &effects.gravity {
-            if let Some(on) = gravity.switch {
-                let text = if on {
-                    "Apply gravity m*g (on at the start)"
-                } else {
-                    "Apply gravity m*g (off by default: drag only, as the LAMMPS fix)"
-                };
-                b.declare(
-                    Declaration::new(Quantity::GravityEnabled, "gravity.enabled", Parameter, text)
-                        .base(BaseType::Boolean)
-                        .domain(Domain::Flag)
-                        .fixed_start(vec![f64::from(u8::from(on))]),
-                )?;
-            }
-            let text = if gravity.switch.is_some() {
-                "Gravitational acceleration, {c} component (used when gravity.enabled)"
-            } else {
-                "Gravitational acceleration, {c} component"
-            };
-            b.declare(
-                Declaration::new(Quantity::Gravity, "gravity", Parameter, text)
-                    .unit(Unit::MetrePerSecondSquared)
-                    .start3(&gravity.acceleration, "effects.gravity.acceleration"),
-            )?;
-        }
-        if let Some(Some(on)) = effects.buoyancy {
-            b.declare(
-                Declaration::new(
-                    Quantity::BuoyancyEnabled,
-                    "buoyancy.enabled",
-                    Parameter,
-                    "Apply Archimedes buoyancy -rho_f*V*g (acts only together with gravity)",
-                )
-                .base(BaseType::Boolean)
-                .domain(Domain::Flag)
-                .fixed_start(vec![f64::from(u8::from(on))]),
-            )?;
-        }
-        if let Some(coefficient) = &effects.added_mass {
-            b.declare(
-                Declaration::new(
-                    Quantity::AddedMassCoefficient,
-                    "added_mass.coefficient",
-                    Parameter,
-                    "Added-mass coefficient C_vm (>= 0; 0.5 for a sphere): the force C_vm*rho_f*V*(Du_f/Dt - dv/dt)",
-                )
-                .unit(Unit::One)
-                .domain(Domain::NonNegative)
-                .start(coefficient, "effects.added_mass.coefficient"),
-            )?;
-        }
-        if let Some(lambda) = &effects.slip_correction {
-            b.declare(
-                Declaration::new(
-                    Quantity::MeanFreePath,
-                    "slip_correction.mean_free_path",
-                    Parameter,
-                    "Mean free path lambda of the fluid's molecules (>= 0; 6.65e-8 m: air at 20 C): drag divided by \
-                     the Cunningham factor 1 + Kn*(1.257 + 0.4*exp(-1.1/Kn)), Kn = lambda/r",
-                )
-                .unit(Unit::Metre)
-                .domain(Domain::NonNegative)
-                .start(lambda, "effects.slip_correction.mean_free_path"),
-            )?;
+        let mut declared_effects = Vec::new();
+        for effect in &effects.declared {
+            declared_effects.push(declare_effect(&mut b, effect)?);
         }
         let method = scene.solver.method;
         b.declare(
@@ -351,14 +299,16 @@ impl Layout {
         drag_depends.extend(b.vrs(Quantity::FluidDensity));
         drag_depends.extend(b.vrs(Quantity::FluidViscosity));
         drag_depends.extend(b.vrs(Quantity::ParticleRadius));
-        drag_depends.extend(b.vrs(Quantity::MeanFreePath));
+        for e in declared_effects.iter().filter(|e| e.kind.spec().changes_drag) {
+            drag_depends.extend(e.parameters.clone());
+        }
         drag_depends.extend(b.vrs(Quantity::InitialVelocity));
         for q in CLOUD_PARAMETERS {
             drag_depends.extend(b.vrs(q));
         }
         let outputs = scene.outputs;
         if let Some(cloud) = &scene.cloud {
-            declare_cloud_outputs(&mut b, cloud, &drag_depends)?;
+            declare_cloud_outputs(&mut b, cloud, &declared_effects, &drag_depends)?;
         }
         if scene.cloud.is_none() && outputs.position {
             let d =
@@ -431,9 +381,7 @@ impl Layout {
             name: scene.name.clone(),
             description: scene.description.clone().unwrap_or_else(|| describe(scene)),
             drag: effects.drag,
-            gravity: effects.gravity.is_some(),
-            buoyancy: effects.buoyancy.is_some(),
-            pressure_gradient: effects.pressure_gradient,
+            effects: declared_effects,
             cloud: scene.cloud.clone(),
             variables: b.variables,
             blocks,
@@ -485,17 +433,57 @@ fn declare_particle(b: &mut Builder, scene: &Scene) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// A one-line description of a scene that does not give its own.
+/// The variables of one effect the scene declares, from what the effect declares of itself:
+/// its switch first, then its parameters.
+fn declare_effect(b: &mut Builder, effect: &DeclaredEffect) -> Result<EffectVariables, SceneError> {
+    use Causality::Parameter;
+    let spec = effect.kind.spec();
+    let switch = match (effect.switch, spec.switch) {
+        (Some(on), Some(texts)) => {
+            let vr = b.variables.len() as u32;
+            b.declare(
+                Declaration::new(
+                    Quantity::EffectSwitch,
+                    format!("{}.enabled", spec.key),
+                    Parameter,
+                    if on { texts.on } else { texts.off },
+                )
+                .base(BaseType::Boolean)
+                .domain(Domain::Flag)
+                .fixed_start(vec![f64::from(u8::from(on))]),
+            )?;
+            Some(vr)
+        }
+        _ => None,
+    };
+    let first = b.variables.len() as u32;
+    for (p, start) in spec.parameters.iter().zip(&effect.parameters) {
+        let quantity = if p.components == 3 { Quantity::EffectVector } else { Quantity::EffectScalar };
+        let description = match switch {
+            Some(_) => format!("{} (used when {}.enabled)", p.description, spec.key),
+            None => p.description.to_string(),
+        };
+        let unit =
+            Unit::from_symbol(p.unit).expect("every effect parameter's unit is one of Unit::ALL (a test checks)");
+        let domain = match p.accepts {
+            Accepts::Finite => Domain::Finite,
+            Accepts::NonNegative => Domain::NonNegative,
+        };
+        b.declare(
+            Declaration::new(quantity, p.variable, Parameter, description)
+                .unit(unit)
+                .domain(domain)
+                .start_values(start, &format!("effects.{}.{}", spec.key, p.key)),
+        )?;
+    }
+    Ok(EffectVariables { kind: effect.kind, switch, parameters: first..b.variables.len() as u32 })
+}
+
+/// A one-line description of a scene that does not give its own: the drag law and the effects,
+/// in their list's order.
 fn describe(scene: &Scene) -> String {
     let e = &scene.effects;
     let mut acting = vec![format!("{} drag", e.drag.name().replace('_', " "))];
-    let named = [
-        (e.slip_correction.is_some(), "slip correction"),
-        (e.gravity.is_some(), "gravity"),
-        (e.buoyancy.is_some(), "buoyancy"),
-        (e.pressure_gradient, "pressure gradient"),
-        (e.added_mass.is_some(), "added mass"),
-    ];
-    acting.extend(named.iter().filter(|(on, _)| *on).map(|(_, n)| n.to_string()));
+    acting.extend(e.declared.iter().map(|d| d.kind.spec().title.to_string()));
     format!("A solid sphere in a uniform fluid ({}); scene {}", acting.join(", "), scene.name)
 }
