@@ -279,6 +279,12 @@ impl Cloud {
         self.particle(self.slot[i] as usize)
     }
 
+    /// Whether the cloud's step and sums run on the instance's threads: from [`PARALLEL_FROM`]
+    /// active parcels on. The one place that decides it; a smaller cloud never starts a pool.
+    pub fn is_parallel(&self) -> bool {
+        self.active >= PARALLEL_FROM
+    }
+
     /// The motion of parcel `i` (from 0).
     pub fn motion_of(&self, i: usize) -> &Motion {
         &self.motion[self.slot[i] as usize]

@@ -1,5 +1,5 @@
 //! A cloud's communication step: every active parcel advanced (in chunks, on the instance's
-//! threads from [`PARALLEL_FROM`] parcels on), then what left the domain counted and moved behind
+//! threads where [`Cloud::is_parallel`]), then what left the domain counted and moved behind
 //! the rest, all in buffers kept from the step before.
 
 use rayon::ThreadPool;
@@ -10,7 +10,7 @@ use crate::scene::{CloudDomain, Face};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
-use super::{CHUNK, Cloud, Motion, PARALLEL_FROM};
+use super::{CHUNK, Cloud, Motion};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -49,8 +49,8 @@ impl PartialEq for Scratch {
 impl Cloud {
     /// Advances every active parcel by `h` under `fluid` (whose velocity changes at `a_f`) and
     /// `forces`, each with its own copy of `template` and its own memory; then removes what left
-    /// `domain`, the step having begun at `t` of a run that began at `start`. From
-    /// [`PARALLEL_FROM`] active parcels on the chunks run on `pool`, if there is one.
+    /// `domain`, the step having begun at `t` of a run that began at `start`. The chunks run on
+    /// `pool` if there is one (the caller asks for one where [`Cloud::is_parallel`]).
     ///
     /// On an error (the first failing parcel's, by slot) nothing changes.
     #[allow(clippy::too_many_arguments)]
@@ -97,7 +97,7 @@ impl Cloud {
         let lanes = &mut scratch.lanes[..chunks];
         let results = &mut scratch.results;
         match pool {
-            Some(pool) if active >= PARALLEL_FROM => pool.install(|| {
+            Some(pool) => pool.install(|| {
                 new.par_chunks_mut(CHUNK)
                     .zip(old.par_chunks(CHUNK))
                     .zip(particles.par_chunks(CHUNK))

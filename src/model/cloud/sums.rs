@@ -7,7 +7,7 @@ use rayon::prelude::*;
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::Problem;
 
-use super::{CHUNK, Cloud, Motion, PARALLEL_FROM};
+use super::{CHUNK, Cloud, Motion};
 
 /// The cloud outputs that depend on the motion and the inputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -74,8 +74,8 @@ struct Sums {
 }
 
 impl Cloud {
-    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`; from
-    /// [`PARALLEL_FROM`] active parcels on, summed on `pool` if there is one.
+    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`; summed on `pool`
+    /// if there is one (the caller asks for one where [`Cloud::is_parallel`]).
     pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3, pool: Option<&ThreadPool>) -> Aggregates {
         let active = self.active;
         let sums = |(motion, particles): (&[Motion], &[[f64; 2]])| {
@@ -97,7 +97,7 @@ impl Cloud {
         };
         let (motion, particles) = (&self.motion[..active], &self.particles[..active]);
         let partial: Vec<Sums> = match pool {
-            Some(pool) if active >= PARALLEL_FROM => {
+            Some(pool) => {
                 pool.install(|| motion.par_chunks(CHUNK).zip(particles.par_chunks(CHUNK)).map(sums).collect())
             }
             _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).map(sums).collect(),

@@ -6,7 +6,6 @@ use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
 use super::super::body::Body;
-use super::super::cloud::PARALLEL_FROM;
 use super::super::layout::Quantity;
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
@@ -125,7 +124,7 @@ impl Instance {
         let start = self.start_time;
         let threads = self.threads();
         let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
-        let parallel = cloud.active >= PARALLEL_FROM;
+        let parallel = cloud.is_parallel();
         let advanced = self
             .workers
             .run(threads, parallel, |pool| cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start), pool));

@@ -6,7 +6,7 @@ use crate::physics::Vec3;
 use crate::solver::State;
 
 use super::super::body::Body;
-use super::super::cloud::{Aggregates, Cloud, Coupling, PARALLEL_FROM};
+use super::super::cloud::{Aggregates, Cloud, Coupling};
 use super::super::layout::{Computed, Entry, Quantity, Variable};
 use super::super::lifecycle::States;
 use super::super::variables::{BaseType, Causality, Unit};
@@ -61,8 +61,7 @@ impl Instance {
     /// The outputs of `cloud` now (computed once per call that reads any).
     pub(super) fn aggregates(&self, cloud: &Cloud) -> Aggregates {
         let (fluid, forces, a_f) = (self.fluid(), self.forces(), self.fluid_acceleration());
-        let parallel = cloud.active >= PARALLEL_FROM;
-        self.workers.run(self.threads(), parallel, |pool| cloud.aggregates(&fluid, &forces, a_f, pool))
+        self.workers.run(self.threads(), cloud.is_parallel(), |pool| cloud.aggregates(&fluid, &forces, a_f, pool))
     }
 
     /// What parcel `i` of `cloud` puts on the fluid, and its drag.
