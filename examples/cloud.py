@@ -39,8 +39,6 @@ recorded columns keep the model description's order either way.
 
 from __future__ import annotations
 
-import argparse
-import csv
 import math
 import pathlib
 import shutil
@@ -53,8 +51,8 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from scipy.optimize import brentq
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
-FMU_DIR = REPO / "target" / "fmu"
+from common import FMU_DIR, REPO, arguments, missing_fmu, pyplot, save_figure, write_rows
+
 #: Schiller-Naumann: k = 6 pi mu r (1 + SN_C Re^SN_E).
 SN_C, SN_E = 0.15, 0.687
 
@@ -156,11 +154,7 @@ class Scene:
 
 
 def write_table(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
-    with path.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(list(columns))
-        for row in zip(*columns.values(), strict=True):
-            writer.writerow([x if isinstance(x, str) else repr(x.item() if hasattr(x, "item") else x) for x in row])
+    write_rows(path, list(columns), zip(*columns.values(), strict=True))
     print(f"wrote {path}")
 
 
@@ -173,10 +167,7 @@ def nearest_rows(t: np.ndarray, times) -> list[int]:
 
 
 def plot_cloud(cloud: Scene, cloud_result, snapshots, riser: Scene, riser_result, path: pathlib.Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(12, 4.8))
     t = cloud_result["time"]
@@ -222,16 +213,12 @@ def plot_cloud(cloud: Scene, cloud_result, snapshots, riser: Scene, riser_result
     ax_b.legend(fontsize=7)
     ax_b.grid(True, alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
     print(f"wrote {path}")
 
 
 def plot_riser(riser: Scene, result, predicted: dict, path: pathlib.Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = result["time"]
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
@@ -254,8 +241,7 @@ def plot_riser(riser: Scene, result, predicted: dict, path: pathlib.Path) -> Non
     ax.grid(True, alpha=0.3)
     ax.set_ylim(-0.02, 1.02)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
     print(f"wrote {path}")
 
 
@@ -263,18 +249,17 @@ def plot_riser(riser: Scene, result, predicted: dict, path: pathlib.Path) -> Non
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = arguments(__doc__, out=REPO / "out")
     parser.add_argument("--cloud-fmu", type=pathlib.Path, default=FMU_DIR / "PolydisperseCloud.fmu",
                         help="default: %(default)s")
     parser.add_argument("--riser-fmu", type=pathlib.Path, default=FMU_DIR / "Riser.fmu", help="default: %(default)s")
-    parser.add_argument("--out", type=pathlib.Path, default=REPO / "out", help="default: %(default)s")
     parser.add_argument("--step", type=float, default=0.05, help="communication step [s] (default: %(default)s)")
     parser.add_argument("--quick", action="store_true", help="1 s of the cloud and 4 s of the riser (for the test)")
     args = parser.parse_args(argv)
     for fmu in (args.cloud_fmu, args.riser_fmu):
         if not fmu.is_file():
-            print(f"error: {fmu} not found; build it with `cargo xtask scene examples/scenes/polydisperse-cloud.toml "
-                  "examples/scenes/riser.toml` (scripts/run does)", file=sys.stderr)
+            build = "cargo xtask scene examples/scenes/polydisperse-cloud.toml examples/scenes/riser.toml"
+            print(missing_fmu(fmu, build) + " (scripts/run does)", file=sys.stderr)
             return 2
     cloud_stop, riser_stop = (1.0, 4.0) if args.quick else (5.0, 60.0)
     snapshots = [0.0, 0.5, 1.0] if args.quick else [0.0, 1.0, 2.5, 5.0]

@@ -55,8 +55,6 @@ checks) in about 10 s once both FMUs are built.
 
 from __future__ import annotations
 
-import argparse
-import csv
 import dataclasses
 import importlib.util
 import math
@@ -73,11 +71,10 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from common import FMU_DIR, REPO, arguments, pyplot, save_figure, write_rows
 
 SCENE_FILE = REPO / "examples" / "scenes" / "coupled-riser.toml"
 SYSTEM_FILE = REPO / "examples" / "gas_plant" / "OspSystemStructure.xml"
-FMU_DIR = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))) / "fmu"
 DEFAULT_OUT = pathlib.Path("out") / "coupled_riser"
 OSP_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 G = 9.80665
@@ -485,14 +482,6 @@ def classify(run: Run, u_steady: float) -> tuple[str, float]:
     return ("oscillating" if swing > 0.01 * u_steady else "converged"), end
 
 
-def write_rows(path: pathlib.Path, header: list[str], rows) -> None:
-    with path.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for row in rows:
-            w.writerow([repr(x) if isinstance(x, float) else x for x in row])
-
-
 def progress(done: int, total: int, what: str) -> None:
     print(f"  [{done:3d}/{total}] {what}", flush=True)
 
@@ -670,10 +659,7 @@ def study(plant: Plant, settings: Settings, out: pathlib.Path, workdir: pathlib.
 
 
 def plot(results: dict, path: pathlib.Path) -> pathlib.Path:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     from matplotlib.ticker import NullFormatter
 
     fig, axes = plt.subplots(2, 3, figsize=(16, 9.5), constrained_layout=True)
@@ -765,8 +751,7 @@ def plot(results: dict, path: pathlib.Path) -> pathlib.Path:
     ax.legend(fontsize=8)
 
     fig.suptitle("A riser's gas (RiserGas, pythonfmu) coupled both ways with a particle cloud (CoupledRiserCloud)")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
     return path
 
 
@@ -830,8 +815,7 @@ def write_tables(results: dict, path: pathlib.Path) -> pathlib.Path:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--out", type=pathlib.Path, default=DEFAULT_OUT, help=f"output folder (default: {DEFAULT_OUT})")
+    parser = arguments(__doc__, out=DEFAULT_OUT)
     parser.add_argument("--quick", action="store_true", help="a small subset (the test's), a few seconds")
     parser.add_argument("--cloud-fmu", type=pathlib.Path, default=None,
                         help="the cloud FMU (default: build examples/scenes/coupled-riser.toml with cargo xtask scene)")

@@ -47,15 +47,14 @@ How fmpy (0.3.32) feeds the input table to a Co-Simulation FMU -- read from fmpy
 
 from __future__ import annotations
 
-import argparse
-import csv
 import os
 import pathlib
 import sys
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from common import REPO, arguments, missing_fmu, pyplot, save_figure, write_rows
+
 DEFAULT_FMU = pathlib.Path(os.environ.get("PARTICLE_DRAG_FMU", REPO / "target" / "fmu" / "ParticleDrag.fmu"))
 
 
@@ -111,18 +110,11 @@ def simulate(fmu: pathlib.Path | str, axis: str = "x", speed: float = 5.0, t_gus
 
 def write_csv(path: pathlib.Path, result) -> None:
     names = list(result.dtype.names)
-    with path.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(names)
-        for row in result:
-            w.writerow([repr(row[c].item()) for c in names])
+    write_rows(path, names, ([row[c].item() for c in names] for row in result))
 
 
 def write_plot(path: pathlib.Path, result, axis: str, title: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     names = set(result.dtype.names)
     t = result["time"]
@@ -155,14 +147,11 @@ def write_plot(path: pathlib.Path, result, axis: str, title: str) -> None:
             ax.legend()
         ax.grid(True, alpha=0.3)
     fig.suptitle(title)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--fmu", type=pathlib.Path, default=DEFAULT_FMU, help=f"a scene FMU (default: {DEFAULT_FMU})")
-    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"), help="output folder (default: out/)")
+    parser = arguments(__doc__, out=pathlib.Path("out"), fmu=DEFAULT_FMU, fmu_help="a scene FMU")
     parser.add_argument("--axis", choices="xyz", default="x", help="the gust's direction (default: x)")
     parser.add_argument("--speed", type=float, default=5.0, help="fluid speed after the gust [m/s] (default: 5)")
     parser.add_argument("--time", type=float, default=0.2, help="time of the gust [s] (default: 0.2)")
@@ -174,8 +163,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     if not args.fmu.is_file():
-        print(f"error: FMU not found at {args.fmu}; build it with `cargo xtask scene examples/scenes/*.toml` "
-              "or pass --fmu", file=sys.stderr)
+        print(missing_fmu(args.fmu, "cargo xtask scene examples/scenes/*.toml") + " or pass --fmu", file=sys.stderr)
         return 2
 
     result, signals, start_values, md = simulate(args.fmu, args.axis, args.speed, args.time, args.shape,

@@ -32,8 +32,6 @@ Writes <out>/identify.csv (time, measured, fitted and initial-guess positions, r
 
 from __future__ import annotations
 
-import argparse
-import csv
 import dataclasses
 import os
 import pathlib
@@ -43,7 +41,8 @@ import time
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from common import REPO, arguments, missing_fmu, print_estimates, pyplot, save_figure, write_rows
+
 DEFAULT_FMU = pathlib.Path(os.environ.get("PARTICLE_DRAG_FMU", REPO / "target" / "fmu" / "ParticleDrag.fmu"))
 FLUID = {"fluid.velocity.x": 0.0, "fluid.velocity.y": 0.0, "fluid.velocity.z": 0.0,
          "fluid.density": 1.2, "fluid.viscosity": 1.8e-5}  # still air
@@ -189,27 +188,19 @@ def identify(model: FmuThrow, measured: np.ndarray, guess: tuple[float, float]) 
 
 def write_csv(out: pathlib.Path, experiment: Experiment, measured, fit: Fit, guessed, truth) -> tuple:
     table, parameters = out / "identify.csv", out / "identify_parameters.csv"
-    with table.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["time", "x_measured", "z_measured", "x_fit", "z_fit", "x_residual", "z_residual",
-                    "x_guess", "z_guess"])
-        for k, t in enumerate(experiment.times[1:]):
-            w.writerow([repr(float(v)) for v in (t, *measured[k], *fit.fitted[k], *fit.residuals[k], *guessed[k])])
-    with parameters.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["parameter", "true", "guess", "estimate", "sd_log", "ci95_low", "ci95_high", "unit"])
-        for i, (name, unit) in enumerate(zip(fit.names, ["m", "kg/m3"], strict=True)):
-            w.writerow([name, repr(truth[i]), repr(float(fit.guess[i])), repr(float(fit.estimate[i])),
-                        repr(float(fit.sd_log[i])), repr(float(fit.interval[i, 0])), repr(float(fit.interval[i, 1])),
-                        unit])
+    write_rows(table, ["time", "x_measured", "z_measured", "x_fit", "z_fit", "x_residual", "z_residual",
+                       "x_guess", "z_guess"],
+               ((float(t), *measured[k], *fit.fitted[k], *fit.residuals[k], *guessed[k])
+                for k, t in enumerate(experiment.times[1:])))
+    write_rows(parameters, ["parameter", "true", "guess", "estimate", "sd_log", "ci95_low", "ci95_high", "unit"],
+               ([name, float(truth[i]), fit.guess[i], fit.estimate[i], fit.sd_log[i], fit.interval[i, 0],
+                 fit.interval[i, 1], unit]
+                for i, (name, unit) in enumerate(zip(fit.names, ["m", "kg/m3"], strict=True))))
     return table, parameters
 
 
 def write_plot(path: pathlib.Path, experiment: Experiment, measured, fit: Fit, guessed, noise: float) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = experiment.times[1:]
     origin = np.zeros((1, 2))  # the throw starts at (0, 0)
@@ -230,14 +221,11 @@ def write_plot(path: pathlib.Path, experiment: Experiment, measured, fit: Fit, g
     ax_res.legend(fontsize=8)
     for ax in (ax_path, ax_res):
         ax.grid(True, alpha=0.3)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--fmu", type=pathlib.Path, default=DEFAULT_FMU, help=f"the FMU (default: {DEFAULT_FMU})")
-    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"), help="output folder (default: out/)")
+    parser = arguments(__doc__, out=pathlib.Path("out"), fmu=DEFAULT_FMU)
     parser.add_argument("--seed", type=int, default=1, help="seed of the measurement noise (default: 1)")
     parser.add_argument("--noise", type=float, default=1e-3, help="position noise sd [m] (default: 1e-3)")
     parser.add_argument("--radius", type=float, default=50e-6, help="true radius [m] (default: 50e-6)")
@@ -251,7 +239,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     if not args.fmu.is_file():
-        print(f"error: FMU not found at {args.fmu}; build it with `cargo xtask package` or pass --fmu",
+        print(missing_fmu(args.fmu, "cargo xtask package") + " or pass --fmu",
               file=sys.stderr)
         return 2
 
@@ -272,12 +260,7 @@ def main(argv=None) -> int:
     n = measured.size
     print(f"Measured: {n // 2} positions (x, z) of a grain thrown at ({args.throw[0]:g}, 0, {args.throw[1]:g}) m/s, "
           f"noise sd {args.noise:g} m, seed {args.seed}")
-    for i, (label, unit, scale, true) in enumerate([("radius", "um", 1e6, args.radius),
-                                                     ("density", "kg/m3", 1.0, args.density)]):
-        lo, hi = fit.interval[i] * scale
-        est = fit.estimate[i] * scale
-        print(f"  {label:7s} = {est:10.4f} {unit:5s} 95 % interval [{lo:.4f}, {hi:.4f}] "
-              f"(+-{(hi - lo) / 2 / est * 100:.2f} %), true {true * scale:g}, guess {fit.guess[i] * scale:g}")
+    print_estimates(fit, [("radius", "um", 1e6, args.radius), ("density", "kg/m3", 1.0, args.density)], digits=4)
     print(f"  correlation(ln r, ln rho_p) = {fit.correlation:.4f}; residual sd s = {fit.residual_sd:.3e} m "
           f"({fit.dof} degrees of freedom)")
     print(f"  {fit.evaluations} FMU simulations on one instance (least_squares: nfev = {fit.nfev}, "

@@ -64,8 +64,6 @@ medians (half the cost).
 
 from __future__ import annotations
 
-import argparse
-import csv
 import dataclasses
 import math
 import os
@@ -79,9 +77,9 @@ import zipfile
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from common import FMU_DIR, REPO, arguments, print_estimates, pyplot, save_figure, write_rows
+
 SCENE_FILE = REPO / "examples" / "scenes" / "settling-column.toml"
-FMU_DIR = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))) / "fmu"
 DEFAULT_FMU = FMU_DIR / "SettlingColumn.fmu"
 PARAMETERS = ("cloud.radius.median", "cloud.radius.geometric_std")
 TRUTH = (15e-6, 1.5)
@@ -456,21 +454,14 @@ def identify(model: FmuColumn, measured: np.ndarray, guess: tuple[float, float])
 
 def write_csv(out: pathlib.Path, experiment: Experiment, measured, fit: Fit, guessed, truth) -> tuple:
     table, parameters = out / "identify_cloud.csv", out / "identify_cloud_parameters.csv"
-    with table.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["time", "measured", "fit", "residual", "guess", "point_parcels_on_pan_at_fit"])
-        for k, t in enumerate(experiment.times):
-            w.writerow([repr(float(v)) for v in (t, measured[k], fit.fitted[k], fit.residuals[k], guessed[k],
-                                                 fit.balance[k])])
-    with parameters.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["parameter", "true", "guess", "estimate", "sd_theta", "ci95_low", "ci95_high", "unit",
-                    "correlation", "residual_sd", "dof", "evaluations", "wall_time_s"])
-        for i, (name, unit) in enumerate(zip(fit.names, ["m", "1"], strict=True)):
-            w.writerow([name, repr(float(truth[i])), repr(float(fit.guess[i])), repr(float(fit.estimate[i])),
-                        repr(float(fit.sd_theta[i])), repr(float(fit.interval[i, 0])),
-                        repr(float(fit.interval[i, 1])), unit, repr(fit.correlation), repr(fit.residual_sd),
-                        fit.dof, fit.evaluations, repr(fit.wall_time)])
+    write_rows(table, ["time", "measured", "fit", "residual", "guess", "point_parcels_on_pan_at_fit"],
+               ([float(v) for v in (t, measured[k], fit.fitted[k], fit.residuals[k], guessed[k], fit.balance[k])]
+                for k, t in enumerate(experiment.times)))
+    write_rows(parameters, ["parameter", "true", "guess", "estimate", "sd_theta", "ci95_low", "ci95_high", "unit",
+                            "correlation", "residual_sd", "dof", "evaluations", "wall_time_s"],
+               ([name, float(truth[i]), fit.guess[i], fit.estimate[i], fit.sd_theta[i], fit.interval[i, 0],
+                 fit.interval[i, 1], unit, fit.correlation, fit.residual_sd, fit.dof, fit.evaluations, fit.wall_time]
+                for i, (name, unit) in enumerate(zip(fit.names, ["m", "1"], strict=True))))
     return table, parameters
 
 
@@ -501,13 +492,8 @@ def scan(model: FmuColumn, estimate, time: float, span: float = 0.01, count: int
 
 
 def write_scan_csv(out: pathlib.Path, s: Scan) -> pathlib.Path:
-    path = out / "identify_cloud_scan.csv"
-    with path.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["time", "median", "curve", "point_parcels_on_pan"])
-        for j in range(s.medians.size):
-            w.writerow([repr(s.time)] + [repr(float(v[j])) for v in (s.medians, s.curve, s.point_parcels)])
-    return path
+    return write_rows(out / "identify_cloud_scan.csv", ["time", "median", "curve", "point_parcels_on_pan"],
+                      ([s.time, s.medians[j], s.curve[j], s.point_parcels[j]] for j in range(s.medians.size)))
 
 
 def mass_undersize(column: Column, median: float, geometric_std: float, radii: np.ndarray) -> np.ndarray:
@@ -527,10 +513,7 @@ def mass_undersize(column: Column, median: float, geometric_std: float, radii: n
 
 def write_plot(path: pathlib.Path, column: Column, experiment: Experiment, measured, fit: Fit, guessed,
                truth, noise: float, s: Scan) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = experiment.times
     fig, axes = plt.subplots(2, 2, figsize=(13, 9), constrained_layout=True)
@@ -568,15 +551,13 @@ def write_plot(path: pathlib.Path, column: Column, experiment: Experiment, measu
     ax_size.legend(fontsize=8)
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3, which="both")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = arguments(__doc__, out=pathlib.Path("out"))
     parser.add_argument("--fmu", type=pathlib.Path, default=None,
                         help=f"the FMU (default: {DEFAULT_FMU}, built from {SCENE_FILE.name} when missing or stale)")
-    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"), help="output folder (default: out/)")
     parser.add_argument("--seed", type=int, default=1, help="seed of the measurement noise (default: 1)")
     parser.add_argument("--noise", type=float, default=0.005, help="noise sd of the mass fraction (default: 0.005)")
     parser.add_argument("--median", type=float, default=TRUTH[0], help=f"true median radius [m] (default: {TRUTH[0]})")
@@ -625,11 +606,7 @@ def main(argv=None) -> int:
     png = args.out / "identify_cloud.png"
     write_plot(png, column, experiment, measured, fit, guessed, truth, args.noise, smoothness)
 
-    for i, (label, unit, scale) in enumerate([("median", "um", 1e6), ("geometric std", "", 1.0)]):
-        lo, hi = fit.interval[i] * scale
-        est = fit.estimate[i] * scale
-        print(f"  {label:13s} = {est:10.5f} {unit:3s} 95 % interval [{lo:.5f}, {hi:.5f}] "
-              f"(+-{(hi - lo) / 2 / est * 100:.2f} %), true {truth[i] * scale:g}, guess {fit.guess[i] * scale:g}")
+    print_estimates(fit, [("median", "um", 1e6, truth[0]), ("geometric std", "", 1.0, truth[1])], digits=5)
     print(f"  correlation(ln median, ln sigma) = {fit.correlation:.4f}; residual sd s = {fit.residual_sd:.3e} "
           f"({fit.dof} degrees of freedom)")
     print(f"  {fit.evaluations} FMU simulations on one instance (least_squares: nfev = {fit.nfev}, "

@@ -17,8 +17,6 @@ The FMU defaults to $PARTICLE_DRAG_FMU, else target/fmu/ParticleDrag.fmu (build 
 
 from __future__ import annotations
 
-import argparse
-import csv
 import math
 import os
 import pathlib
@@ -26,8 +24,9 @@ import sys
 
 import numpy as np
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
-DEFAULT_FMU = pathlib.Path(os.environ.get("PARTICLE_DRAG_FMU", REPO / "target" / "fmu" / "ParticleDrag.fmu"))
+from common import FMU_DIR, REPO, arguments, missing_fmu, pyplot, save_figure, write_rows
+
+DEFAULT_FMU = pathlib.Path(os.environ.get("PARTICLE_DRAG_FMU", FMU_DIR / "ParticleDrag.fmu"))
 
 RADIUS = 50e-6  # m (100 um diameter)
 PARTICLE_DENSITY = 2650.0  # kg/m3
@@ -77,19 +76,12 @@ def terminal_velocity() -> np.ndarray:
 
 
 def write_csv(path: pathlib.Path, result) -> None:
-    with path.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(COLUMNS)
-        for row in result:
-            w.writerow([int(row[c]) if c == "solver.steps" else repr(float(row[c])) for c in COLUMNS])
+    rows = ([int(row[c]) if c == "solver.steps" else float(row[c]) for c in COLUMNS] for row in result)
+    write_rows(path, COLUMNS, rows)
 
 
 def write_plot(path: pathlib.Path, result, v_terminal: np.ndarray) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     t = result["time"]
     fig, (ax_path, ax_v, ax_re) = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
 
@@ -118,21 +110,18 @@ def write_plot(path: pathlib.Path, result, v_terminal: np.ndarray) -> None:
     ax_re.grid(True, alpha=0.3)
 
     fig.suptitle("100 um sand grain thrown into an upward air stream (ParticleDrag FMU)")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--fmu", type=pathlib.Path, default=DEFAULT_FMU, help=f"the FMU (default: {DEFAULT_FMU})")
-    parser.add_argument("--out", type=pathlib.Path, default=REPO / "out", help="output directory (default: out/)")
+    parser = arguments(__doc__, out=REPO / "out", fmu=DEFAULT_FMU)
     parser.add_argument("--stop-time", type=float, default=1.0, help="simulated time [s] (default: 1)")
     parser.add_argument("--output-interval", type=float, default=0.01, help="communication step [s] (default: 0.01)")
     args = parser.parse_args(argv)
 
     if not args.fmu.is_file():
-        print(f"error: FMU not found at {args.fmu}; build it with `cargo xtask package` "
-              "or pass --fmu (or set PARTICLE_DRAG_FMU)", file=sys.stderr)
+        print(missing_fmu(args.fmu, "cargo xtask package") + " or pass --fmu (or set PARTICLE_DRAG_FMU)",
+              file=sys.stderr)
         return 2
 
     import fmpy

@@ -12,18 +12,17 @@ and the drag force over time).
 
 from __future__ import annotations
 
-import argparse
-import csv
 import pathlib
 
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
+from common import arguments, pyplot, save_figure, write_rows
+
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = arguments(__doc__, out=pathlib.Path("out"))
     parser.add_argument("fmu", type=pathlib.Path, help="a scene FMU (cargo xtask scene FILE)")
-    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"), help="output folder")
     parser.add_argument("--stop-time", type=float, default=None, help="[s], default: the DefaultExperiment's")
     parser.add_argument("--step", type=float, default=None, help="communication step [s]; default: the experiment's")
     args = parser.parse_args()
@@ -38,11 +37,7 @@ def main() -> None:
 
     args.out.mkdir(parents=True, exist_ok=True)
     table = args.out / f"{name}.csv"
-    with table.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["time"] + outputs)
-        for row in result:
-            writer.writerow([repr(float(row[c])) for c in ["time"] + outputs])
+    write_rows(table, ["time"] + outputs, ([float(row[c]) for c in ["time"] + outputs] for row in result))
     print(f"{name}: {md.description}")
     print(f"wrote {table} ({len(result)} rows)")
 
@@ -54,10 +49,7 @@ def main() -> None:
 
 def plot(result: np.ndarray, outputs: list[str], name: str, description: str, path: pathlib.Path) -> pathlib.Path:
     """The panels the scene's outputs allow."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = result["time"]
     panels = []
@@ -85,8 +77,7 @@ def plot(result: np.ndarray, outputs: list[str], name: str, description: str, pa
         ax.grid(True, alpha=0.3)
     fig.suptitle(f"{name}: {description}", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
     return path
 
 

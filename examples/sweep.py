@@ -40,7 +40,6 @@ time and the cases per second. Workers of a remote scheduler need fmpy and numpy
 
 from __future__ import annotations
 
-import argparse
 import csv
 import hashlib
 import math
@@ -54,7 +53,8 @@ import time
 import numpy as np
 from distributed.diagnostics.plugin import WorkerPlugin
 
-REPO = pathlib.Path(__file__).resolve().parents[1]
+from common import REPO, arguments, pyplot, save_figure, write_rows
+
 DEFAULT_FMU = REPO / "target" / "fmu" / "ParticleDrag.fmu"
 
 #: Fluids at 20 C: name -> (density [kg/m3], dynamic viscosity [Pa.s]).
@@ -267,13 +267,7 @@ def run_sweep(cases: list[tuple], fmu: pathlib.Path = DEFAULT_FMU, client=None, 
 
 def write_csv(results: list[tuple], path: pathlib.Path) -> pathlib.Path:
     """One row per case; floats as repr (the shortest decimal that reads back as the same double)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(RESULT_COLUMNS)
-        for row in results:
-            writer.writerow([repr(x) if isinstance(x, float) else x for x in row])
-    return path
+    return write_rows(path, RESULT_COLUMNS, results)
 
 
 def read_csv(path: pathlib.Path) -> list[dict]:
@@ -302,10 +296,7 @@ def _edges(centres: np.ndarray) -> np.ndarray:
 def plot(results: list[tuple], path: pathlib.Path) -> pathlib.Path:
     """|v_t| (top) and t99 (bottom) over diameter x particle density, one column per fluid, log axes, with the
     terminal Reynolds numbers 1 and 1000 (Stokes / Newton regime) and rho_p = rho_f (below it: rising)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     from matplotlib.colors import LogNorm
 
     col = {name: i for i, name in enumerate(RESULT_COLUMNS)}
@@ -350,8 +341,7 @@ def plot(results: list[tuple], path: pathlib.Path) -> pathlib.Path:
     fig.suptitle(f"Settling-velocity map: a sphere released at rest, Schiller-Naumann drag, gravity and buoyancy "
                  f"({len(results)} cases)", fontsize=11)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
     return path
 
 
@@ -360,8 +350,7 @@ def plot(results: list[tuple], path: pathlib.Path) -> pathlib.Path:
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--fmu", type=pathlib.Path, default=DEFAULT_FMU, help="default: %(default)s")
+    parser = arguments(__doc__, out=REPO / "out" / "sweep", fmu=DEFAULT_FMU)
     parser.add_argument("--scheduler", default=None, help="address of a running scheduler, e.g. tcp://host:8786")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="LocalCluster worker processes (1 thread each; default: %(default)s); 0 = no Dask")
@@ -369,7 +358,6 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--densities", type=int, default=71, help="number of densities (default: %(default)s)")
     parser.add_argument("--fluids", default=",".join(FLUIDS), help=f"of {', '.join(FLUIDS)} (default: %(default)s)")
     parser.add_argument("--partition-size", type=int, default=100, help="cases per task (default: %(default)s)")
-    parser.add_argument("--out", type=pathlib.Path, default=REPO / "out" / "sweep", help="default: %(default)s")
     parser.add_argument("--no-plot", action="store_true", help="write the CSV only")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)

@@ -52,6 +52,10 @@ def load_example(name: str, module_name: str | None = None):
     """``examples/<name>.py`` as a module, registered in ``sys.modules`` under ``module_name``
     (default ``example_<name>``), where dataclasses and pickling look their module up."""
     module_name = module_name or f"example_{name}"
+    # Where a script run as `python examples/<name>.py` finds the shared `common` module.
+    examples = str(REPO / "examples")
+    if examples not in sys.path:
+        sys.path.append(examples)
     spec = importlib.util.spec_from_file_location(module_name, REPO / "examples" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     sys.modules[module_name] = module
