@@ -133,6 +133,7 @@ impl Instance {
     pub fn restore(&mut self, s: &Snapshot) -> CallResult {
         self.state = self.check_snapshot(s)?;
         self.values.clone_from(&s.values);
+        self.refresh_forces();
         self.body = match &s.cloud {
             _ if !s.loaded => Body::Unloaded,
             None => Body::Particle(State { position: Vec3::from(s.position), velocity: Vec3::from(s.velocity) }),

@@ -64,6 +64,10 @@ pub struct Instance {
     /// Value of every input and parameter, by value reference (Booleans as 0/1). The slots of
     /// outputs are unused: outputs are computed.
     pub(super) values: Vec<f64>,
+    /// The forces as the effect parameters in `values` set them, kept with them: recomputed
+    /// wherever `values` is written (`restore_start`, `set`, `restore`), so that a step and an
+    /// output take them as they are instead of walking the layout's effects each time.
+    pub(super) forces: Forces,
     /// What moves: the particle, or the cloud's parcels.
     pub(super) body: Body,
     /// The start values the motion (or the cloud) was last loaded from, so that reading outputs
@@ -99,6 +103,7 @@ impl Instance {
         let mut instance = Instance {
             guid: guid.into(),
             values: Vec::new(),
+            forces: Forces::DRAG_ONLY,
             layout,
             sink,
             logging: LogCategory::ALL.map(|c| c.on_by_default(logging_on)),
@@ -302,9 +307,19 @@ impl Instance {
         }
     }
 
-    /// The forces acting, as the scene declares them and the parameters set them now: every
-    /// declared effect whose switch (if it has one) is on, built from its parameters' values.
+    /// The forces acting, as the scene declares them and the parameters set them now.
     pub fn forces(&self) -> Forces {
+        self.forces
+    }
+
+    /// Recomputes [`Instance::forces`] from the values: every declared effect whose switch (if
+    /// it has one) is on, built from its parameters' values.
+    pub(super) fn refresh_forces(&mut self) {
+        self.forces = self.forces_from_values();
+    }
+
+    /// The forces the values set now.
+    fn forces_from_values(&self) -> Forces {
         let mut forces = Forces::drag(self.layout.drag);
         for e in &self.layout.effects {
             if e.switch.is_some_and(|vr| self.values[vr as usize] == 0.0) {

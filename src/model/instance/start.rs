@@ -14,6 +14,7 @@ impl Instance {
     /// nothing is loaded yet.
     pub(super) fn restore_start(&mut self) {
         self.values = self.layout.variables.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+        self.refresh_forces();
         self.state = States::INSTANTIATED;
         self.start_time = 0.0;
         self.time = 0.0;

@@ -48,3 +48,29 @@ fn a_master_tolerance_below_1e_14_counts_as_1e_14() {
     i.master_tolerance = Some(1e-3);
     assert_eq!(i.effective_tolerance(), 1e-9, "a master may tighten the tolerance, never loosen it");
 }
+
+#[test]
+fn the_forces_follow_the_effect_parameters_through_set_reset_and_fmu_states() {
+    use crate::physics::effects::{Buoyancy, Gravity};
+    let layout = Arc::new(Layout::build(&Scene::default_scene()).unwrap());
+    let guid = Description::of(&layout).guid;
+    let vr = |name: &str| layout.find(name).unwrap();
+    let (gravity_on, buoyancy_on, gz) = (vr("gravity.enabled"), vr("buoyancy.enabled"), vr("gravity.z"));
+    let mut i = Instance::new(Arc::clone(&layout), guid, false, Box::new(Quiet));
+    // The default scene starts with both switches off: drag alone.
+    assert_eq!(i.forces(), i.forces_from_values());
+    assert_eq!(i.forces(), Forces::DRAG_ONLY);
+    i.set_boolean(&[gravity_on, buoyancy_on], &[true, true]).unwrap();
+    i.set_real(&[gz], &[-1.5]).unwrap();
+    let on = i.forces();
+    assert_eq!(on.gravity, Some(Gravity(Vec3::new(0.0, 0.0, -1.5))));
+    assert_eq!(on.buoyancy, Some(Buoyancy));
+    let held = i.snapshot();
+    i.set_boolean(&[gravity_on], &[false]).unwrap();
+    assert_eq!(i.forces().gravity, None);
+    i.restore(&held).unwrap();
+    assert_eq!(i.forces(), on, "an FMU state brings its parameters' forces back");
+    i.reset().unwrap();
+    assert_eq!(i.forces(), Forces::DRAG_ONLY, "fmi2Reset: the start values' forces");
+    assert_eq!(i.forces(), i.forces_from_values());
+}

@@ -228,6 +228,7 @@ impl Instance {
             self.check_settable(vr, var)?;
             self.check_value(var, value)?;
         }
+        let mut effects_set = false;
         for (&vr, &value) in vrs.iter().zip(values) {
             // Only the variables before the per-parcel ones can be set (checked above).
             self.values[vr as usize] = value;
@@ -236,6 +237,10 @@ impl Instance {
             if var.quantity == Quantity::FluidVelocity {
                 self.input_derivatives[var.component] = None;
             }
+            effects_set |= var.quantity.shared();
+        }
+        if effects_set {
+            self.refresh_forces();
         }
         Ok(Status::Ok)
     }

@@ -31,6 +31,7 @@ impl Effect for AddedMass {
         changes_fluid_force: true,
     };
 
+    #[inline]
     fn from_values(values: &[f64]) -> Self {
         AddedMass(values[0])
     }

@@ -34,8 +34,9 @@ impl Effect for Gravity {
         changes_fluid_force: false,
     };
 
+    #[inline]
     fn from_values(values: &[f64]) -> Self {
-        Gravity(Vec3::from_column_slice(&values[..3]))
+        Gravity(Vec3::new(values[0], values[1], values[2]))
     }
 
     fn linearise(&self, _: &Context, balance: &mut Balance) {

@@ -252,6 +252,7 @@ macro_rules! effects {
             }
 
             /// Adds the effect `kind` with its parameters' values (see [`Effect::from_values`]).
+            #[inline]
             pub fn add(&mut self, kind: EffectKind, values: &[f64]) {
                 match kind {
                     $(EffectKind::$Type => self.$field = Some($Type::from_values(values)),)*

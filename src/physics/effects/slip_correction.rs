@@ -33,6 +33,7 @@ impl Effect for SlipCorrection {
         changes_fluid_force: false,
     };
 
+    #[inline]
     fn from_values(values: &[f64]) -> Self {
         SlipCorrection(values[0])
     }
