@@ -435,3 +435,59 @@ fn a_cloud_below_the_parallel_size_starts_no_thread() {
     // 500 parcels step and sum on the calling thread: a pool would only cost its start.
     assert_eq!(i.worker_threads(), 0);
 }
+
+#[test]
+fn the_outlets_mass_flows_add_up_to_what_left_and_the_cloud_keeps_the_rest() {
+    // A riser as above, with steps of several sizes: every step's outflow through a face is the
+    // mass that left through it in that step, so Σ flow·h is the cumulative escaped mass, and the
+    // mass balance closes at every communication point.
+    let text = "[model]\nname = \"Outlets\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = 200\n\
+                parcel_size = 10.0\nseed = 9\n\
+                radius = { lognormal = { median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 } }\n\
+                density = 2650.0\ninitial_position = { box = { min = [0.0, 0.0, 0.4], max = [0.0, 0.0, 0.6] } }\n\
+                [cloud.domain]\nmin = [-0.1, -0.1, 0.0]\nmax = [0.1, 0.1, 1.0]\nfaces = [\"top\", \"bottom\"]\n\
+                [effects.gravity]\n[effects.buoyancy]\n\
+                [outputs]\nparticle = [\"position\"]\ncloud = [\"mass\", \"escaped\", \"outlets\"]\n";
+    let mut i = instance(text);
+    let names: Vec<String> = i.layout().variables.iter().map(|v| v.name.clone()).collect();
+    assert!(!names.iter().any(|n| n.starts_with("outlet.west")), "only the listed faces are outlets");
+    let initial = get(&mut i, "cloud.mass");
+    assert!(initial > 0.0);
+    let faces = ["top", "bottom"];
+    let flow = |i: &mut Instance, face: &str| get(i, &format!("outlet.{face}.mass_flow"));
+    for face in faces {
+        assert_eq!(flow(&mut i, face), 0.0, "no flow before the first step");
+    }
+    let mut sums = [0.0; 2];
+    let mut held = None;
+    let steps = [0.1, 0.05, 0.2, 0.01, 0.13];
+    for k in 0..250 {
+        let h = steps[k % steps.len()];
+        let before: Vec<f64> = faces.iter().map(|f| get(&mut i, &format!("cloud.escaped_mass.{f}"))).collect();
+        run(&mut i, 1, h);
+        for (j, face) in faces.iter().enumerate() {
+            let rate = flow(&mut i, face);
+            assert!(rate >= 0.0);
+            let left = get(&mut i, &format!("cloud.escaped_mass.{face}")) - before[j];
+            assert!(
+                (rate * h - left).abs() <= 1e-12 * initial,
+                "{face} at step {k}: {rate} kg/s x {h} s, {left} kg left"
+            );
+            sums[j] += rate * h;
+        }
+        let (mass, escaped) = (get(&mut i, "cloud.mass"), get(&mut i, "cloud.escaped_mass"));
+        assert!((mass + escaped - initial).abs() <= 1e-12 * initial, "step {k}: {mass} + {escaped} against {initial}");
+        if k == 100 {
+            held = Some((i.snapshot(), faces.map(|f| flow(&mut i, f))));
+        }
+    }
+    for (j, face) in faces.iter().enumerate() {
+        let escaped = get(&mut i, &format!("cloud.escaped_mass.{face}"));
+        assert!(escaped > 0.0, "some mass left through the {face}");
+        assert!((sums[j] - escaped).abs() <= 1e-12 * initial, "{face}: Σ flow·h {} against {escaped}", sums[j]);
+    }
+    // An FMU state holds the last step's flows.
+    let (snapshot, flows) = held.unwrap();
+    i.restore(&snapshot).unwrap();
+    assert_eq!(faces.map(|f| flow(&mut i, f)), flows);
+}

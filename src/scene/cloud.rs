@@ -109,6 +109,11 @@ impl Face {
         }
     }
 
+    /// The face's position in [`Face::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
     /// The face normal to `axis` (0, 1, 2) on the `high` side or the low one.
     pub const fn of(axis: usize, high: bool) -> Face {
         Face::ALL[2 * axis + high as usize]
@@ -122,7 +127,8 @@ pub struct CloudDomain {
     pub min: [f64; 3],
     /// The high corner \[m\].
     pub max: [f64; 3],
-    /// The faces whose escaped mass is an output of its own.
+    /// The faces whose escaped mass (and, where the outputs ask for it, mass flow) is an output
+    /// of its own: the outlets, each listed once.
     pub faces: Vec<Face>,
 }
 
@@ -240,9 +246,14 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
                         format!("unknown face \"{}\" (one of: {})", f.get_ref(), known.join(", ")),
                     ));
                 };
-                if !faces.contains(&face) {
-                    faces.push(face);
+                if faces.contains(&face) {
+                    return Err(source.error(
+                        Some(f.span()),
+                        "cloud.domain.faces",
+                        format!("lists the face \"{}\" twice", f.get_ref()),
+                    ));
                 }
+                faces.push(face);
             }
             let domain = CloudDomain { min, max, faces };
             reader.inside(&domain, &initial_position, span)?;

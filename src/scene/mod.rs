@@ -109,6 +109,8 @@ pub struct CloudOutputs {
     pub force_coefficient: bool,
     /// `cloud.escaped_count`, `cloud.escaped_mass`, per face, `cloud.mean_residence_time`.
     pub escaped: bool,
+    /// `outlet.<face>.mass_flow` for each face of `cloud.domain.faces` (only where listed).
+    pub outlets: bool,
 }
 
 /// The outputs a scene asks for. In a cloud scene the particle outputs are per parcel.
@@ -145,6 +147,7 @@ impl Outputs {
             force_on_fluid: false,
             force_coefficient: false,
             escaped: false,
+            outlets: false,
         },
     };
 }
@@ -156,8 +159,10 @@ pub const PER_PARCEL_OUTPUTS_UP_TO: usize = 100;
 pub const PARTICLE_OUTPUTS: [&str; 4] = ["position", "velocity", "drag_force", "reynolds"];
 /// The names the `[outputs]` table takes in `solver`.
 pub const SOLVER_OUTPUTS: [&str; 1] = ["steps"];
-/// The names the `[outputs]` table takes in `cloud` (`escaped` needs a `[cloud.domain]`).
-pub const CLOUD_OUTPUTS: [&str; 8] = [
+/// The names the `[outputs]` table takes in `cloud` (`escaped` needs a `[cloud.domain]`,
+/// `outlets` its `faces`). `outlets` is there only where listed: a scene without an `[outputs]`
+/// table has every other one.
+pub const CLOUD_OUTPUTS: [&str; 9] = [
     "count",
     "mass",
     "mean_position",
@@ -166,6 +171,7 @@ pub const CLOUD_OUTPUTS: [&str; 8] = [
     "force_on_fluid",
     "force_coefficient",
     "escaped",
+    "outlets",
 ];
 
 /// A checked scene.
@@ -237,6 +243,7 @@ fn outputs(
         force_on_fluid: true,
         force_coefficient: true,
         escaped: c.domain.is_some(),
+        outlets: false,
     };
     let Some(table) = raw else {
         return Ok(match cloud {
@@ -274,7 +281,8 @@ fn outputs(
         (None, None) => Vec::new(),
         (None, Some(c)) => {
             let all = all_cloud(c);
-            CLOUD_OUTPUTS.iter().filter(|n| **n != "escaped" || all.escaped).map(|n| n.to_string()).collect()
+            let implied = |n: &&&str| (**n != "escaped" || all.escaped) && **n != "outlets";
+            CLOUD_OUTPUTS.iter().filter(implied).map(|n| n.to_string()).collect()
         }
         (Some(names), None) => {
             return Err(source.error(Some(names.span()), "outputs.cloud", "cloud outputs need a [cloud] table"));
@@ -288,6 +296,15 @@ fn outputs(
                     Some(n.span()),
                     "outputs.cloud",
                     "\"escaped\" needs a [cloud.domain] to escape from",
+                ));
+            }
+            if let Some(n) = table.cloud.as_ref().and_then(|t| t.get_ref().iter().find(|n| n.get_ref() == "outlets"))
+                && c.domain.as_ref().is_none_or(|d| d.faces.is_empty())
+            {
+                return Err(source.error(
+                    Some(n.span()),
+                    "outputs.cloud",
+                    "\"outlets\" needs cloud.domain.faces: the faces whose mass flow is an output",
                 ));
             }
             names
@@ -318,6 +335,7 @@ fn outputs(
             force_on_fluid: in_cloud("force_on_fluid"),
             force_coefficient: in_cloud("force_coefficient"),
             escaped: in_cloud("escaped"),
+            outlets: in_cloud("outlets"),
         },
     })
 }

@@ -130,6 +130,15 @@ fn a_scene_without_a_model_or_its_name_is_refused_naming_the_missing_key() {
 #[test]
 fn bad_clouds_are_refused_with_the_line_and_the_key() {
     let cloud = |body: &str| format!("[model]\nname = \"A\"\n[cloud]\ncount = 3\n{body}");
+    let boxed = "[cloud.domain]\nmin = [-1.0, -1.0, -1.0]\nmax = [1.0, 1.0, 1.0]\n";
+    refused(&cloud(&format!("{boxed}faces = [\"top\", \"top\"]\n")), 8, "cloud.domain.faces", "twice");
+    refused(
+        &cloud(&format!("{boxed}[outputs]\ncloud = [\"outlets\"]\n")),
+        9,
+        "outputs.cloud",
+        "needs cloud.domain.faces",
+    );
+    refused(&cloud("[outputs]\ncloud = [\"outlets\"]\n"), 6, "outputs.cloud", "needs cloud.domain.faces");
     refused(&cloud("radius = [1e-5, 2e-5]\n"), 5, "cloud.radius", "lists 2 values for cloud.count = 3");
     refused(&cloud("radius = { gamma = { k = 2.0 } }\n"), 5, "cloud.radius", "unknown form \"gamma\"");
     refused(&cloud("radius = { lognormal = { median = 1e-5 } }\n"), 5, "cloud.radius", "needs \"geometric_std\"");

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::physics::{Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
-use crate::scene::{CloudScene, ScalarSpec, VectorSpec};
+use crate::scene::{CloudScene, Face, ScalarSpec, VectorSpec};
 use crate::solver::{Integrator, State};
 use step::Scratch;
 
@@ -99,6 +99,17 @@ pub struct Escaped {
     pub through: [f64; 6],
     /// Σ mass × residence time \[kg·s\].
     pub mass_time: f64,
+    /// Mass by face that left during the last step, in [`Face::ALL`] order \[kg\].
+    pub last_through: [f64; 6],
+    /// The length of the last step \[s\] (0 before the first).
+    pub last_step: f64,
+}
+
+impl Escaped {
+    /// The mass flow out through `face` over the last step \[kg/s\] (0 before the first).
+    pub fn mass_flow(&self, face: Face) -> f64 {
+        if self.last_step > 0.0 { self.last_through[face.index()] / self.last_step } else { 0.0 }
+    }
 }
 
 /// The parcels of one instance.

@@ -118,6 +118,8 @@ impl Cloud {
             return Err((self.id[s] as usize, e));
         }
         self.steps = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
+        self.escaped.last_through = [0.0; 6];
+        self.escaped.last_step = h;
         let next = &scratch.next;
         let gone = &mut scratch.gone;
         gone.clear();
@@ -183,7 +185,8 @@ impl Cloud {
         let e = &mut self.escaped;
         e.count += 1;
         e.mass += mass;
-        e.through[Face::ALL.iter().position(|f| *f == face).expect("one of the faces")] += mass;
+        e.through[face.index()] += mass;
+        e.last_through[face.index()] += mass;
         e.mass_time += mass * (left_at - start);
     }
 }

@@ -175,10 +175,12 @@ impl Instance {
             Computed::ParcelReynolds => parcel().reynolds,
             Computed::CloudMeanPosition => sums().mean_velocity[c],
             Computed::CloudMeanVelocity => sums().mean_acceleration[c],
-            // Constant between the steps in which parcels escape.
+            // Constant between the steps in which parcels escape (an outlet's flow is that of the
+            // last step, held until the next).
             Computed::CloudMass
             | Computed::CloudEscapedMass
             | Computed::EscapedThrough(_)
+            | Computed::OutletMassFlow(_)
             | Computed::CloudMeanResidenceTime => 0.0,
             Computed::CloudMaxReynolds | Computed::CloudForceOnFluid | Computed::CloudForceCoefficient => {
                 return Err(NoRate::NotProvided);

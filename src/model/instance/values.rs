@@ -118,9 +118,8 @@ impl Instance {
             Computed::CloudCount => cloud.active as f64,
             Computed::CloudEscapedCount => cloud.escaped.count as f64,
             Computed::CloudEscapedMass => cloud.escaped.mass,
-            Computed::EscapedThrough(face) => {
-                cloud.escaped.through[crate::scene::Face::ALL.iter().position(|f| *f == face).expect("a face")]
-            }
+            Computed::OutletMassFlow(face) => cloud.escaped.mass_flow(face),
+            Computed::EscapedThrough(face) => cloud.escaped.through[face.index()],
             Computed::CloudMeanResidenceTime => {
                 let e = cloud.escaped;
                 if e.mass > 0.0 { e.mass_time / e.mass } else { 0.0 }

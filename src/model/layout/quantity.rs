@@ -152,6 +152,18 @@ quantities! {
     EscapedTop: 1, Some(Computed::EscapedThrough(Face::Top));
     /// Output: mass-weighted mean residence time of the escaped mass \[s\].
     CloudMeanResidenceTime: 1, Some(Computed::CloudMeanResidenceTime);
+    /// Output: mass flow out through the west face over the last step \[kg/s\].
+    OutletWest: 1, Some(Computed::OutletMassFlow(Face::West));
+    /// Output: mass flow out through the east face over the last step \[kg/s\].
+    OutletEast: 1, Some(Computed::OutletMassFlow(Face::East));
+    /// Output: mass flow out through the south face over the last step \[kg/s\].
+    OutletSouth: 1, Some(Computed::OutletMassFlow(Face::South));
+    /// Output: mass flow out through the north face over the last step \[kg/s\].
+    OutletNorth: 1, Some(Computed::OutletMassFlow(Face::North));
+    /// Output: mass flow out through the bottom face over the last step \[kg/s\].
+    OutletBottom: 1, Some(Computed::OutletMassFlow(Face::Bottom));
+    /// Output: mass flow out through the top face over the last step \[kg/s\].
+    OutletTop: 1, Some(Computed::OutletMassFlow(Face::Top));
 }
 
 /// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
@@ -202,6 +214,8 @@ pub enum Computed {
     EscapedThrough(Face),
     /// [`Quantity::CloudMeanResidenceTime`].
     CloudMeanResidenceTime,
+    /// The `Outlet*` quantities: the mass flow out through one face over the last step.
+    OutletMassFlow(Face),
 }
 
 impl Quantity {
@@ -221,6 +235,18 @@ impl Quantity {
     /// declared effects places ([`super::Layout::effects`]), never [`super::Layout::vr`].
     pub const fn shared(self) -> bool {
         matches!(self, Quantity::EffectSwitch | Quantity::EffectScalar | Quantity::EffectVector)
+    }
+
+    /// The outlet mass-flow output of `face`.
+    pub const fn outlet_mass_flow(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::OutletWest,
+            Face::East => Quantity::OutletEast,
+            Face::South => Quantity::OutletSouth,
+            Face::North => Quantity::OutletNorth,
+            Face::Bottom => Quantity::OutletBottom,
+            Face::Top => Quantity::OutletTop,
+        }
     }
 
     /// The quantity's position in [`Quantity::ALL`] (declaration order, which a test holds).

@@ -315,6 +315,27 @@ pub(super) fn declare_cloud_outputs(
             &motion,
         ))?;
     }
+    if outputs.outlets
+        && let Some(domain) = &cloud.domain
+    {
+        for face in Face::ALL.into_iter().filter(|f| domain.faces.contains(f)) {
+            b.declare(with(
+                Declaration::new(
+                    Quantity::outlet_mass_flow(face),
+                    format!("outlet.{}.mass_flow", face.name()),
+                    Output,
+                    format!(
+                        "Mass flow of real particles out through cloud.domain's {} face: the mass that left through it \
+                         during the last fmi2DoStep, divided by that step (0 before the first)",
+                        face.name()
+                    ),
+                )
+                .unit(Unit::KilogramPerSecond)
+                .domain(Domain::NonNegative),
+                &motion,
+            ))?;
+        }
+    }
     Ok(())
 }
 
