@@ -491,3 +491,33 @@ fn the_outlets_mass_flows_add_up_to_what_left_and_the_cloud_keeps_the_rest() {
     i.restore(&snapshot).unwrap();
     assert_eq!(faces.map(|f| flow(&mut i, f)), flows);
 }
+
+#[test]
+fn escape_times_and_masses_do_not_depend_on_the_communication_step() {
+    // Parcels released at rest in a riser, the crossings located on each parcel's integration:
+    // the mean residence time and each face's mass with communication steps from 0.1 s to 1 ms.
+    // (Located on the straight path between communication points, the mean residence time moved
+    // by 4e-4 relative between these steps.)
+    let text = "[model]\nname = \"Located\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = 40\n\
+                seed = 5\nradius = { lognormal = { median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 } }\n\
+                density = 2650.0\ninitial_position = { box = { min = [0.0, 0.0, 0.45], max = [0.0, 0.0, 0.55] } }\n\
+                [cloud.domain]\nmin = [-0.1, -0.1, 0.0]\nmax = [0.1, 0.1, 1.0]\nfaces = [\"top\", \"bottom\"]\n\
+                [effects.gravity]\n[effects.buoyancy]\n[solver]\ntolerance = 1e-12\n\
+                [outputs]\ncloud = [\"escaped\"]\n";
+    let end = 8.0;
+    let outcome = |h: f64| {
+        let mut i = instance(text);
+        run(&mut i, (end / h).round() as usize, h);
+        let names = ["cloud.mean_residence_time", "cloud.escaped_mass.top", "cloud.escaped_mass.bottom"];
+        (names.map(|n| get(&mut i, n)), get_integer(&mut i, "cloud.escaped_count"))
+    };
+    let (reference, count) = outcome(1e-3);
+    assert!(count >= 10 && reference[1] > 0.0 && reference[2] > 0.0, "parcels leave both ways: {reference:?}");
+    for h in [0.1, 0.02] {
+        let (got, n) = outcome(h);
+        assert_eq!(n, count, "h = {h}");
+        for (k, (g, r)) in got.iter().zip(&reference).enumerate() {
+            assert!((g / r - 1.0).abs() < 1e-9, "h = {h}, output {k}: {g} against {r} at h = 1 ms");
+        }
+    }
+}

@@ -43,6 +43,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 from scipy.special import ndtr
 from scipy.stats import kstest
@@ -386,23 +387,47 @@ def test_in_a_riser_each_parcel_leaves_by_the_face_its_terminal_velocity_says(cl
     assert np.all(left[must_leave]), np.flatnonzero(must_leave & ~left)
     assert left_top.sum() >= 10 and left_bottom.sum() >= 10 and (~must_leave).sum() <= 0.1 * n
 
-    # An escaped parcel stays at its last position, beyond its face: the first communication point
-    # outside is the end of the step it left in; along the straight path of that step it crossed at
-    # t_k + h (face - z_k) / (z_k+1 - z_k), as the FMU interpolates.
+    # An escaped parcel stays where it crossed its face (located on its own integration, beyond the
+    # face by at most the crossing's bracket): the first communication point outside is the end of
+    # the step it left in.
     outside = (z > top) | (z < bottom)
     assert np.all(outside[1:] >= outside[:-1]), "a parcel came back"
     leave_row = np.where(left, np.argmax(outside, axis=0), -1)
-    escaped_at = np.full(n, np.nan)
     stepped_at = np.full(n, np.nan)
     for p in np.flatnonzero(left):
         k = leave_row[p]
         assert np.all(z[k:, p] == z[k, p]), f"parcel {p + 1} moved after it escaped"
         face = top if left_top[p] else bottom
-        escaped_at[p] = t[k - 1] + (t[k] - t[k - 1]) * (face - z[k - 1, p]) / (z[k, p] - z[k - 1, p])
+        assert abs(z[k, p] - face) <= 1e-9, f"parcel {p + 1} stays {z[k, p] - face:.3e} m beyond its face"
         stepped_at[p] = t[k]
-    # Each escape time lies in its window (one communication step of slack for the straight path).
-    assert np.all(escaped_at[left] >= earliest[left] - h), np.min(escaped_at[left] - earliest[left])
-    assert np.all(escaped_at[left] <= latest[left] + h), np.max(escaped_at[left] - latest[left])
+
+    # Each escape time, independently: the parcel's vertical motion from rest integrated by scipy's
+    # DOP853 with an event at each face.
+    def escape_time(r: float, rho_p: float, z_start: float) -> float:
+        m = sphere_mass(r, rho_p)
+        weight = -(1.0 - rho_f / rho_p) * g
+
+        def rhs(_, y):
+            w = y[1] - u
+            return [y[1], -drag_coefficient(r, abs(w), rho_f, mu) / m * w + weight]
+
+        def at_face(face):
+            def event(_, y):
+                return y[0] - face
+            event.terminal = True
+            return event
+
+        sol = solve_ivp(rhs, (0.0, stop), [z_start, 0.0], method="DOP853", rtol=1e-12, atol=1e-15,
+                        events=[at_face(top), at_face(bottom)])
+        times = [e[0] for e in sol.t_events if len(e)]
+        return min(times) if times else math.nan
+
+    escaped_at = np.array([escape_time(radius[p], density[p], z0[p]) if left[p] else np.nan for p in range(n)])
+    assert np.all(np.isfinite(escaped_at[left])), "scipy finds every escape the FMU counts"
+    assert np.all(escaped_at[left] <= stepped_at[left]) and np.all(escaped_at[left] > stepped_at[left] - h)
+    # Each escape time lies in its window, with no communication step of slack now.
+    assert np.all(escaped_at[left] >= earliest[left]), np.min(escaped_at[left] - earliest[left])
+    assert np.all(escaped_at[left] <= latest[left]), np.max(escaped_at[left] - latest[left])
 
     # The outputs at every communication point against the per-parcel data.
     count_out = outside.sum(axis=1)
@@ -417,10 +442,13 @@ def test_in_a_riser_each_parcel_leaves_by_the_face_its_terminal_velocity_says(cl
                                rtol=1e-12, atol=1e-15 * mass.sum())
     weights = mass[left] / mass[left].sum()
     residence = result["cloud.mean_residence_time"][-1]
-    assert abs(residence - weights @ escaped_at[left]) <= 1e-9 * residence
+    # The FMU integrates at its tolerance (1e-9 relative per step), scipy at 1e-12.
+    assert abs(residence - weights @ escaped_at[left]) <= 1e-8 * residence, residence - weights @ escaped_at[left]
     # To the communication step from the step-end times alone.
     assert weights @ stepped_at[left] - h <= residence <= weights @ stepped_at[left]
-    print(f"mean residence time {residence:.6f} s (from the per-parcel data {weights @ escaped_at[left]:.6f} s)")
+    reference = weights @ escaped_at[left]
+    print(f"mean residence time {residence:.9f} s (from scipy's escape times {reference:.9f} s: "
+          f"{residence / reference - 1.0:+.1e})")
 
 
 def test_fmu_states_and_reset_hold_the_escapes(clouds):

@@ -13,6 +13,7 @@
 //! A parcel that leaves the scene's domain is moved behind the active ones (a stable partition:
 //! the active ones keep their order) and costs nothing more; what left is counted by face.
 
+mod crossing;
 mod step;
 mod sums;
 

@@ -10,7 +10,7 @@ use crate::scene::{CloudDomain, Face};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
-use super::{CHUNK, Cloud, Motion};
+use super::{CHUNK, Cloud, Motion, crossing};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -137,8 +137,19 @@ impl Cloud {
             return Ok(());
         }
         let domain = domain.expect("only a domain removes parcels");
+        let next = &mut scratch.next;
         for s in (0..active).filter(|&s| gone[s]) {
-            self.record_escape(s, &next[s], domain, h, times);
+            let start = self.motion[s];
+            let problem = frozen.problem(&self.particles[s]);
+            let (time, face) = match crossing::locate(&start, &next[s], &problem, template, h, domain) {
+                Some(c) => {
+                    // The parcel stays where and as it left.
+                    next[s] = c.motion;
+                    (c.time, c.face)
+                }
+                None => straight_crossing(&start, &next[s], domain, h),
+            };
+            self.record_escape(s, face, t_of(times, time));
         }
         // The stable partition: the parcels still in the cloud keep their order, those that just
         // left follow, then those that left before.
@@ -160,35 +171,45 @@ impl Cloud {
         Ok(())
     }
 
-    /// Counts the parcel in slot `s`, which ended the step of `h` at `end` outside `domain`:
-    /// the face it crossed first on the straight path from where it began, and when.
-    fn record_escape(&mut self, s: usize, end: &Motion, domain: &CloudDomain, h: f64, (t, start): (f64, f64)) {
-        let begin = self.motion[s].position;
-        let mut first: Option<(f64, Face)> = None;
-        for (c, (&b, &e)) in begin.iter().zip(&end.position).enumerate() {
-            let crossing = if e < domain.min[c] {
-                Some(((domain.min[c] - b) / (e - b), Face::of(c, false)))
-            } else if e > domain.max[c] {
-                Some(((domain.max[c] - b) / (e - b), Face::of(c, true)))
-            } else {
-                None
-            };
-            if let Some((fraction, face)) = crossing
-                && first.is_none_or(|(f, _)| fraction < f)
-            {
-                first = Some((fraction, face));
-            }
-        }
-        let (fraction, face) = first.expect("a parcel outside the box is beyond one of its faces");
+    /// Counts the parcel in slot `s`, which left through `face` after `residence` seconds of
+    /// the run.
+    fn record_escape(&mut self, s: usize, face: Face, residence: f64) {
         let mass = self.parcel_size * self.particle(s).mass();
-        let left_at = t + fraction.clamp(0.0, 1.0) * h;
         let e = &mut self.escaped;
         e.count += 1;
         e.mass += mass;
         e.through[face.index()] += mass;
         e.last_through[face.index()] += mass;
-        e.mass_time += mass * (left_at - start);
+        e.mass_time += mass * residence;
     }
+}
+
+/// The time since the run's start of a crossing `time` after the start of the step that began
+/// at `t` (`times` = (t, start of the run)).
+fn t_of((t, start): (f64, f64), time: f64) -> f64 {
+    t + time - start
+}
+
+/// Where the straight path from `start` to `end` (outside `domain`) first crosses a face, and
+/// after which part of the step of `h`: the fallback where a trial integration fails.
+fn straight_crossing(start: &Motion, end: &Motion, domain: &CloudDomain, h: f64) -> (f64, Face) {
+    let mut first: Option<(f64, Face)> = None;
+    for (c, (&b, &e)) in start.position.iter().zip(&end.position).enumerate() {
+        let crossing = if e < domain.min[c] {
+            Some(((domain.min[c] - b) / (e - b), Face::of(c, false)))
+        } else if e > domain.max[c] {
+            Some(((domain.max[c] - b) / (e - b), Face::of(c, true)))
+        } else {
+            None
+        };
+        if let Some((fraction, face)) = crossing
+            && first.is_none_or(|(f, _)| fraction < f)
+        {
+            first = Some((fraction, face));
+        }
+    }
+    let (fraction, face) = first.expect("a parcel outside the box is beyond one of its faces");
+    (fraction.clamp(0.0, 1.0) * h, face)
 }
 
 /// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.

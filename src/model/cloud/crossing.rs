@@ -1,0 +1,172 @@
+//! Where and when a parcel leaves the domain: located on the parcel's own integration, not on the
+//! straight line between two communication points.
+//!
+//! A parcel that ends a step outside the box is integrated again from the step's start, by the
+//! same method from the same memory, to trial times inside the step: the crossing time is the
+//! root of its distance beyond the face, bracketed between a time at which it is inside and one
+//! at which it is outside and narrowed by the Illinois variant of regula falsi (a bisection
+//! where that stalls). The crossing therefore has the method's own accuracy whatever the
+//! communication step: a residence time or a state at the face does not move with h beyond the
+//! integration's tolerance. Only the parcels that leave in a step pay for it, once each.
+
+use crate::scene::{CloudDomain, Face};
+use crate::solver::{Integrator, Method, Problem, State};
+
+use super::Motion;
+
+/// The bracket is narrowed until it is this fraction of the step.
+const RELATIVE_WIDTH: f64 = 1e-13;
+/// At most this many trial integrations per crossing (Illinois takes about ten).
+const MAX_TRIALS: usize = 80;
+
+/// A located crossing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Crossing {
+    /// Time after the step's start \[s\] (0 < time ≤ h).
+    pub time: f64,
+    /// The face crossed.
+    pub face: Face,
+    /// The parcel's motion there (on the face to within the bracket's width), with the method's
+    /// memory as it was then.
+    pub motion: Motion,
+}
+
+/// The first face of `domain` that `position` is beyond, with how far beyond it (> 0): of the
+/// faces it is beyond, the one it is furthest beyond.
+fn beyond(domain: &CloudDomain, position: &[f64; 3]) -> Option<(Face, f64)> {
+    let mut worst: Option<(Face, f64)> = None;
+    for (c, &x) in position.iter().enumerate() {
+        for (excess, face) in [(domain.min[c] - x, Face::of(c, false)), (x - domain.max[c], Face::of(c, true))] {
+            if excess > 0.0 && worst.is_none_or(|(_, w)| excess > w) {
+                worst = Some((face, excess));
+            }
+        }
+    }
+    worst
+}
+
+/// Signed distance of `position` beyond `face` (> 0 outside it).
+fn distance_beyond(domain: &CloudDomain, face: Face, position: &[f64; 3]) -> f64 {
+    let c = face.index() / 2;
+    if face.index() % 2 == 1 { position[c] - domain.max[c] } else { domain.min[c] - position[c] }
+}
+
+/// The crossing of the parcel that began the step of `h` at `start` (inside `domain`) and ended
+/// it at `end` (outside), under `problem` with `template`'s method. `None` if an integration to
+/// a trial time fails (the caller then falls back on the straight path).
+pub(super) fn locate(
+    start: &Motion,
+    end: &Motion,
+    problem: &Problem,
+    template: Integrator,
+    h: f64,
+    domain: &CloudDomain,
+) -> Option<Crossing> {
+    let at = |time: f64| -> Option<Motion> {
+        let mut integrator = start.integrator(template);
+        let (state, _): (State, _) = integrator.advance(problem, &start.state(), time).ok()?;
+        let mut m = *start;
+        m.remember(&state, &integrator);
+        Some(m)
+    };
+    let (mut face, _) = beyond(domain, &end.position)?;
+    let (mut lo, mut hi) = (0.0, h);
+    let (mut lo_motion, mut hi_motion) = (*start, *end);
+    let (mut g_lo, mut g_hi) =
+        (distance_beyond(domain, face, &start.position), distance_beyond(domain, face, &end.position));
+    // Which end was kept last, for Illinois's halving of the other end's value.
+    let mut kept = 0i8;
+    for _ in 0..MAX_TRIALS {
+        if hi - lo <= RELATIVE_WIDTH * h {
+            break;
+        }
+        let secant = if g_hi > g_lo { lo - g_lo * (hi - lo) / (g_hi - g_lo) } else { f64::NAN };
+        // Regula falsi where it lands well inside the bracket, else its middle.
+        let margin = 0.01 * (hi - lo);
+        let time = if secant > lo + margin && secant < hi - margin { secant } else { 0.5 * (lo + hi) };
+        let m = at(time)?;
+        match beyond(domain, &m.position) {
+            Some((crossed, _)) => {
+                if crossed != face {
+                    // Beyond another face already: that one was crossed first.
+                    face = crossed;
+                    g_lo = distance_beyond(domain, face, &lo_motion.position);
+                }
+                hi = time;
+                hi_motion = m;
+                g_hi = distance_beyond(domain, face, &m.position);
+                if kept == 1 {
+                    g_lo *= 0.5;
+                }
+                kept = 1;
+            }
+            None => {
+                lo = time;
+                lo_motion = m;
+                g_lo = distance_beyond(domain, face, &m.position);
+                if kept == -1 {
+                    g_hi *= 0.5;
+                }
+                kept = -1;
+            }
+        }
+    }
+    Some(Crossing { time: hi, face, motion: hi_motion })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{Fluid, Forces, Particle, Vec3};
+    use crate::solver::MethodKind;
+
+    fn motion(position: [f64; 3], velocity: [f64; 3]) -> Motion {
+        Motion { position, velocity, next_step: 0.0, carried: [f64::NAN; 3] }
+    }
+
+    #[test]
+    fn a_parcel_in_still_fluid_crosses_where_its_closed_form_path_reaches_the_face() {
+        // Drag alone, Stokes law: x(t) = x0 + v0·τ·(1 − e^(−t/τ)), τ = m/(6π·μ·r).
+        let particle = Particle { radius: 1e-5, density: 2650.0 };
+        let fluid = Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 };
+        let forces = Forces::drag(crate::physics::DragLaw::Stokes);
+        let problem = Problem::new(&particle, &fluid, &forces, Vec3::zeros());
+        let tau = particle.mass() / (6.0 * std::f64::consts::PI * fluid.viscosity * particle.radius);
+        let domain = CloudDomain { min: [-1.0; 3], max: [0.5e-3, 1.0, 1.0], faces: vec![] };
+        let v0 = 1.0;
+        let start = motion([0.0; 3], [v0, 0.0, 0.0]);
+        let h = 0.02;
+        let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);
+        let mut integrator = start.integrator(template);
+        let (state, _) = integrator.advance(&problem, &start.state(), h).unwrap();
+        let mut end = start;
+        end.remember(&state, &integrator);
+        assert!(end.position[0] > domain.max[0], "the test's parcel must leave in the step");
+        let crossing = locate(&start, &end, &problem, template, h, &domain).unwrap();
+        let want = -tau * (1.0 - domain.max[0] / (v0 * tau)).ln();
+        assert_eq!(crossing.face, Face::East);
+        assert!((crossing.time / want - 1.0).abs() < 1e-10, "{} against {want}", crossing.time);
+        assert!((crossing.motion.position[0] - domain.max[0]).abs() < 1e-12);
+        let speed = v0 * (-crossing.time / tau).exp();
+        assert!((crossing.motion.velocity[0] / speed - 1.0).abs() < 1e-10);
+    }
+
+    #[test]
+    fn of_two_faces_the_one_crossed_first_is_found_even_if_the_end_is_further_beyond_the_other() {
+        // Thrown fast sideways and slowly up, Stokes drag: it leaves through the top early in the
+        // step and ends the step further beyond the east face than beyond the top.
+        let particle = Particle { radius: 1e-6, density: 1000.0 };
+        let fluid = Fluid { velocity: Vec3::zeros(), density: 1e-9, viscosity: 1e-12 };
+        let problem = Problem::new(&particle, &fluid, &Forces::drag(crate::physics::DragLaw::Stokes), Vec3::zeros());
+        let tau = particle.mass() / (6.0 * std::f64::consts::PI * fluid.viscosity * particle.radius);
+        let domain = CloudDomain { min: [-1.0; 3], max: [0.5, 1.0, 0.01], faces: vec![] };
+        let start = motion([0.0; 3], [10.0, 0.0, 1.0]);
+        let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);
+        let h = 0.1;
+        let end = motion([1.0, 0.0, 0.1], [10.0, 0.0, 1.0]);
+        let crossing = locate(&start, &end, &problem, template, h, &domain).unwrap();
+        assert_eq!(crossing.face, Face::Top);
+        let want = -tau * (1.0 - domain.max[2] / (1.0 * tau)).ln();
+        assert!((crossing.time / want - 1.0).abs() < 1e-10, "{} against {want}", crossing.time);
+    }
+}
