@@ -521,3 +521,49 @@ fn escape_times_and_masses_do_not_depend_on_the_communication_step() {
         }
     }
 }
+
+#[test]
+fn parcels_that_reach_a_deposit_wall_stop_on_it_and_the_mass_balance_closes() {
+    // The riser with a floor that deposits: the coarse settle onto it, the fines leave through
+    // the top outlet, and initial mass = cloud + escaped + deposited at every communication point.
+    let text = "[model]\nname = \"Floor\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = 200\nparcel_size = 10.0\n\
+                seed = 9\nradius = { lognormal = { median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 } }\n\
+                density = 2650.0\ninitial_position = { box = { min = [0.0, 0.0, 0.4], max = [0.0, 0.0, 0.6] } }\n\
+                [cloud.domain]\nmin = [-0.1, -0.1, 0.0]\nmax = [0.1, 0.1, 1.0]\nfaces = [\"top\"]\n\
+                walls = { bottom = \"deposit\" }\n[effects.gravity]\n[effects.buoyancy]\n\
+                [outputs]\nparticle = [\"position\", \"velocity\"]\ncloud = [\"mass\", \"escaped\", \"walls\"]\n";
+    let mut i = instance(text);
+    let initial = get(&mut i, "cloud.mass");
+    for k in 0..300 {
+        run(&mut i, 1, 0.1);
+        let (mass, escaped, deposited) =
+            (get(&mut i, "cloud.mass"), get(&mut i, "cloud.escaped_mass"), get(&mut i, "wall.bottom.deposited_mass"));
+        assert!((mass + escaped + deposited - initial).abs() <= 1e-12 * initial, "step {k}");
+    }
+    let (mut on_floor, mut out_top) = (0.0, 0.0);
+    for p in 1..=200 {
+        let r = get(&mut i, &format!("particle[{p}].radius"));
+        let m = 10.0 * 2650.0 * 4.0 / 3.0 * PI * r.powi(3);
+        let z = get(&mut i, &format!("particle[{p}].position.z"));
+        let falls = terminal_speed(r, 2650.0) > 0.3;
+        if z <= 0.0 {
+            assert!(falls, "parcel {p} (r = {r:e}) deposited though it rises");
+            assert_eq!(z, 0.0, "parcel {p} stops on the floor");
+            assert_eq!(vector(&mut i, &format!("particle[{p}].velocity")), [0.0; 3], "parcel {p} stops");
+            on_floor += m;
+        } else if z > 1.0 {
+            assert!(!falls, "parcel {p} (r = {r:e}) left through the top though it falls");
+            out_top += m;
+        }
+    }
+    assert!(on_floor > 0.0 && out_top > 0.0, "{on_floor} kg on the floor, {out_top} kg out");
+    assert!((get(&mut i, "wall.bottom.deposited_mass") / on_floor - 1.0).abs() < 1e-12);
+    assert!((get(&mut i, "cloud.escaped_mass") / out_top - 1.0).abs() < 1e-12, "only the top lets parcels out");
+    assert!((get(&mut i, "cloud.escaped_mass.top") / out_top - 1.0).abs() < 1e-12);
+    // An FMU state holds the deposit, also restored after a reset.
+    let held = i.snapshot();
+    let deposited = get(&mut i, "wall.bottom.deposited_mass");
+    i.reset().unwrap();
+    i.restore(&held).unwrap();
+    assert_eq!(get(&mut i, "wall.bottom.deposited_mass"), deposited);
+}

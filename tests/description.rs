@@ -335,4 +335,15 @@ fn scenes_that_differ_only_in_physics_no_variable_shows_get_different_guids() {
     // ...and the GUIDs all differ.
     let guids: std::collections::BTreeSet<&str> = described.iter().map(|d| d.guid.as_str()).collect();
     assert_eq!(guids.len(), variants.len(), "{guids:?}");
+    // A deposit wall whose output the scene does not list shows in no variable either.
+    let cloud = "[model]\nname = \"Walls\"\ndescription = \"fixed text\"\n[cloud]\ncount = 2\n[cloud.domain]\n\
+                 min = [-1.0, -1.0, -1.0]\nmax = [1.0, 1.0, 1.0]\nfaces = [\"top\"]\n";
+    let outputs = "[outputs]\ncloud = [\"mass\"]\n";
+    let guid_of =
+        |text: &str| Description::guid_of(&Layout::build(&Scene::parse("walls.toml", text).unwrap()).unwrap());
+    let without = guid_of(&format!("{cloud}{outputs}"));
+    let deposit = guid_of(&format!("{cloud}walls = {{ bottom = \"deposit\" }}\n{outputs}"));
+    let pass = guid_of(&format!("{cloud}walls = {{ bottom = \"pass\" }}\n{outputs}"));
+    assert_ne!(without, deposit);
+    assert_eq!(without, pass, "`pass` is what a face the scene says nothing of does");
 }

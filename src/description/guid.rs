@@ -26,7 +26,7 @@ use super::{CO_SIMULATION_FLAGS, DEFAULT_EXPERIMENT, causality, initial, variabi
 use crate::model::LogCategory;
 use crate::model::layout::{Layout, Variable};
 use crate::physics::EffectKind;
-use crate::scene::{CloudScene, Domain, ScalarSpec, VectorSpec};
+use crate::scene::{CloudScene, Domain, Face, ScalarSpec, VectorSpec, WallLaw};
 use crate::solver::MethodKind;
 
 /// The version of the canonical form. Bump it whenever the bytes written for a layout change.
@@ -179,9 +179,20 @@ impl Canonical {
         self.option(cloud.domain.as_ref(), |h, d| {
             h.f64s(&d.min);
             h.f64s(&d.max);
-            h.u64(d.faces.len() as u64);
+            // The outlets, then each wall that is not `pass` as `<face>=<law>` in the same list:
+            // a domain without walls writes what form 1 always wrote, and the entries stay
+            // distinct (a face's name holds no `=`).
+            let walls: Vec<String> = Face::ALL
+                .into_iter()
+                .filter(|f| d.walls[f.index()] != WallLaw::Pass)
+                .map(|f| format!("{}={}", f.name(), d.walls[f.index()].name()))
+                .collect();
+            h.u64((d.faces.len() + walls.len()) as u64);
             for f in &d.faces {
                 h.text(f.name());
+            }
+            for w in &walls {
+                h.text(w);
             }
         });
     }

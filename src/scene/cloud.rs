@@ -120,6 +120,29 @@ impl Face {
     }
 }
 
+/// What a face that is not an outlet does with a parcel that reaches it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallLaw {
+    /// The parcel leaves, counted only in the totals (`cloud.escaped_*`): a face that the scene
+    /// says nothing of.
+    Pass,
+    /// The parcel stops on the wall, its mass counted in `wall.<face>.deposited_mass`.
+    Deposit,
+}
+
+impl WallLaw {
+    /// Every law, by the name a scene uses.
+    pub const ALL: [WallLaw; 2] = [WallLaw::Pass, WallLaw::Deposit];
+
+    /// The name a scene uses.
+    pub const fn name(self) -> &'static str {
+        match self {
+            WallLaw::Pass => "pass",
+            WallLaw::Deposit => "deposit",
+        }
+    }
+}
+
 /// The box that bounds a cloud: a parcel that leaves it is removed and counted.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CloudDomain {
@@ -130,9 +153,17 @@ pub struct CloudDomain {
     /// The faces whose escaped mass (and, where the outputs ask for it, mass flow) is an output
     /// of its own: the outlets, each listed once.
     pub faces: Vec<Face>,
+    /// Each face's wall law, in [`Face::ALL`] order ([`WallLaw::Pass`] for an outlet and for a face
+    /// the scene says nothing of).
+    pub walls: [WallLaw; 6],
 }
 
 impl CloudDomain {
+    /// The faces whose wall law is [`WallLaw::Deposit`], in [`Face::ALL`] order.
+    pub fn deposit_walls(&self) -> impl Iterator<Item = Face> + '_ {
+        Face::ALL.into_iter().filter(|f| self.walls[f.index()] == WallLaw::Deposit)
+    }
+
     /// Whether `x` is inside (boundary included).
     pub fn contains(&self, x: [f64; 3]) -> bool {
         (0..3).all(|c| x[c] >= self.min[c] && x[c] <= self.max[c])
@@ -197,6 +228,8 @@ pub struct DomainSection {
     /// Faces with an escaped-mass output of their own.
     #[serde(default)]
     pub faces: Vec<Spanned<String>>,
+    /// The wall law of faces that are not outlets, by face name.
+    pub walls: Option<std::collections::BTreeMap<Spanned<String>, Spanned<String>>>,
 }
 
 /// Reads the `[cloud]` table.
@@ -255,7 +288,35 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
                 }
                 faces.push(face);
             }
-            let domain = CloudDomain { min, max, faces };
+            let mut walls = [WallLaw::Pass; 6];
+            for (name, law) in d.walls.iter().flatten() {
+                let key = format!("cloud.domain.walls.{}", name.get_ref());
+                let Some(face) = Face::ALL.into_iter().find(|face| face.name() == name.get_ref()) else {
+                    let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
+                    return Err(source.error(
+                        Some(name.span()),
+                        &key,
+                        format!("unknown face \"{}\" (one of: {})", name.get_ref(), known.join(", ")),
+                    ));
+                };
+                let Some(&w) = WallLaw::ALL.iter().find(|w| w.name() == law.get_ref()) else {
+                    let known: Vec<&str> = WallLaw::ALL.iter().map(|w| w.name()).collect();
+                    return Err(source.error(
+                        Some(law.span()),
+                        &key,
+                        format!("unknown wall law \"{}\" (one of: {})", law.get_ref(), known.join(", ")),
+                    ));
+                };
+                if faces.contains(&face) {
+                    return Err(source.error(
+                        Some(name.span()),
+                        &key,
+                        format!("the {} face is an outlet (cloud.domain.faces): it has no wall law", face.name()),
+                    ));
+                }
+                walls[face.index()] = w;
+            }
+            let domain = CloudDomain { min, max, faces, walls };
             reader.inside(&domain, &initial_position, span)?;
             Some(domain)
         }

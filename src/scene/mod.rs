@@ -19,7 +19,7 @@ pub mod schema;
 
 use std::ops::Range;
 
-pub use cloud::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
+pub use cloud::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec, WallLaw};
 pub use domain::Domain;
 pub use effects::{DeclaredEffect, Effects};
 pub use error::SceneError;
@@ -111,6 +111,8 @@ pub struct CloudOutputs {
     pub escaped: bool,
     /// `outlet.<face>.mass_flow` for each face of `cloud.domain.faces` (only where listed).
     pub outlets: bool,
+    /// `wall.<face>.deposited_mass` for each wall that deposits.
+    pub walls: bool,
 }
 
 /// The outputs a scene asks for. In a cloud scene the particle outputs are per parcel.
@@ -148,6 +150,7 @@ impl Outputs {
             force_coefficient: false,
             escaped: false,
             outlets: false,
+            walls: false,
         },
     };
 }
@@ -160,9 +163,9 @@ pub const PARTICLE_OUTPUTS: [&str; 4] = ["position", "velocity", "drag_force", "
 /// The names the `[outputs]` table takes in `solver`.
 pub const SOLVER_OUTPUTS: [&str; 1] = ["steps"];
 /// The names the `[outputs]` table takes in `cloud` (`escaped` needs a `[cloud.domain]`,
-/// `outlets` its `faces`). `outlets` is there only where listed: a scene without an `[outputs]`
+/// `outlets` its `faces`, `walls` a wall that deposits). `outlets` is there only where listed: a scene without an `[outputs]`
 /// table has every other one.
-pub const CLOUD_OUTPUTS: [&str; 9] = [
+pub const CLOUD_OUTPUTS: [&str; 10] = [
     "count",
     "mass",
     "mean_position",
@@ -172,6 +175,7 @@ pub const CLOUD_OUTPUTS: [&str; 9] = [
     "force_coefficient",
     "escaped",
     "outlets",
+    "walls",
 ];
 
 /// A checked scene.
@@ -244,6 +248,7 @@ fn outputs(
         force_coefficient: true,
         escaped: c.domain.is_some(),
         outlets: false,
+        walls: c.domain.as_ref().is_some_and(|d| d.deposit_walls().next().is_some()),
     };
     let Some(table) = raw else {
         return Ok(match cloud {
@@ -281,7 +286,8 @@ fn outputs(
         (None, None) => Vec::new(),
         (None, Some(c)) => {
             let all = all_cloud(c);
-            let implied = |n: &&&str| (**n != "escaped" || all.escaped) && **n != "outlets";
+            let implied =
+                |n: &&&str| (**n != "escaped" || all.escaped) && (**n != "walls" || all.walls) && **n != "outlets";
             CLOUD_OUTPUTS.iter().filter(implied).map(|n| n.to_string()).collect()
         }
         (Some(names), None) => {
@@ -305,6 +311,15 @@ fn outputs(
                     Some(n.span()),
                     "outputs.cloud",
                     "\"outlets\" needs cloud.domain.faces: the faces whose mass flow is an output",
+                ));
+            }
+            if let Some(n) = table.cloud.as_ref().and_then(|t| t.get_ref().iter().find(|n| n.get_ref() == "walls"))
+                && c.domain.as_ref().is_none_or(|d| d.deposit_walls().next().is_none())
+            {
+                return Err(source.error(
+                    Some(n.span()),
+                    "outputs.cloud",
+                    "\"walls\" needs a cloud.domain.walls entry that deposits",
                 ));
             }
             names
@@ -336,6 +351,7 @@ fn outputs(
             force_coefficient: in_cloud("force_coefficient"),
             escaped: in_cloud("escaped"),
             outlets: in_cloud("outlets"),
+            walls: in_cloud("walls"),
         },
     })
 }

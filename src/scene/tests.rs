@@ -139,6 +139,16 @@ fn bad_clouds_are_refused_with_the_line_and_the_key() {
         "needs cloud.domain.faces",
     );
     refused(&cloud("[outputs]\ncloud = [\"outlets\"]\n"), 6, "outputs.cloud", "needs cloud.domain.faces");
+    let walled = |walls: &str| cloud(&format!("{boxed}faces = [\"top\"]\nwalls = {{ {walls} }}\n"));
+    refused(&walled("top = \"deposit\""), 9, "cloud.domain.walls.top", "is an outlet");
+    refused(&walled("bottom = \"reflect\""), 9, "cloud.domain.walls.bottom", "one of: pass, deposit");
+    refused(&walled("floor = \"deposit\""), 9, "cloud.domain.walls.floor", "unknown face");
+    refused(
+        &format!("{}[outputs]\ncloud = [\"walls\"]\n", walled("bottom = \"pass\"")),
+        11,
+        "outputs.cloud",
+        "that deposits",
+    );
     refused(&cloud("radius = [1e-5, 2e-5]\n"), 5, "cloud.radius", "lists 2 values for cloud.count = 3");
     refused(&cloud("radius = { gamma = { k = 2.0 } }\n"), 5, "cloud.radius", "unknown form \"gamma\"");
     refused(&cloud("radius = { lognormal = { median = 1e-5 } }\n"), 5, "cloud.radius", "needs \"geometric_std\"");

@@ -132,7 +132,12 @@ mod tests {
         let forces = Forces::drag(crate::physics::DragLaw::Stokes);
         let problem = Problem::new(&particle, &fluid, &forces, Vec3::zeros());
         let tau = particle.mass() / (6.0 * std::f64::consts::PI * fluid.viscosity * particle.radius);
-        let domain = CloudDomain { min: [-1.0; 3], max: [0.5e-3, 1.0, 1.0], faces: vec![] };
+        let domain = CloudDomain {
+            min: [-1.0; 3],
+            max: [0.5e-3, 1.0, 1.0],
+            faces: vec![],
+            walls: [crate::scene::WallLaw::Pass; 6],
+        };
         let v0 = 1.0;
         let start = motion([0.0; 3], [v0, 0.0, 0.0]);
         let h = 0.02;
@@ -159,7 +164,12 @@ mod tests {
         let fluid = Fluid { velocity: Vec3::zeros(), density: 1e-9, viscosity: 1e-12 };
         let problem = Problem::new(&particle, &fluid, &Forces::drag(crate::physics::DragLaw::Stokes), Vec3::zeros());
         let tau = particle.mass() / (6.0 * std::f64::consts::PI * fluid.viscosity * particle.radius);
-        let domain = CloudDomain { min: [-1.0; 3], max: [0.5, 1.0, 0.01], faces: vec![] };
+        let domain = CloudDomain {
+            min: [-1.0; 3],
+            max: [0.5, 1.0, 0.01],
+            faces: vec![],
+            walls: [crate::scene::WallLaw::Pass; 6],
+        };
         let start = motion([0.0; 3], [10.0, 0.0, 1.0]);
         let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);
         let h = 0.1;

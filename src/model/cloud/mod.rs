@@ -104,6 +104,8 @@ pub struct Escaped {
     pub last_through: [f64; 6],
     /// The length of the last step \[s\] (0 before the first).
     pub last_step: f64,
+    /// Mass deposited on each wall, in [`Face::ALL`] order \[kg\] (counted here, not in `mass`).
+    pub deposited: [f64; 6],
 }
 
 impl Escaped {

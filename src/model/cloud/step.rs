@@ -6,7 +6,7 @@ use rayon::ThreadPool;
 use rayon::prelude::*;
 
 use crate::physics::{Fluid, Forces, Particle, Vec3};
-use crate::scene::{CloudDomain, Face};
+use crate::scene::{CloudDomain, Face, WallLaw};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
@@ -149,7 +149,16 @@ impl Cloud {
                 }
                 None => straight_crossing(&start, &next[s], domain, h),
             };
-            self.record_escape(s, face, t_of(times, time));
+            match domain.walls[face.index()] {
+                WallLaw::Pass => self.record_escape(s, face, t_of(times, time)),
+                WallLaw::Deposit => {
+                    // It stops on the wall.
+                    let c = face.index() / 2;
+                    next[s].position[c] = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
+                    next[s].velocity = [0.0; 3];
+                    self.escaped.deposited[face.index()] += self.parcel_size * self.particle(s).mass();
+                }
+            }
         }
         // The stable partition: the parcels still in the cloud keep their order, those that just
         // left follow, then those that left before.

@@ -181,6 +181,7 @@ impl Instance {
             | Computed::CloudEscapedMass
             | Computed::EscapedThrough(_)
             | Computed::OutletMassFlow(_)
+            | Computed::Deposited(_)
             | Computed::CloudMeanResidenceTime => 0.0,
             Computed::CloudMaxReynolds | Computed::CloudForceOnFluid | Computed::CloudForceCoefficient => {
                 return Err(NoRate::NotProvided);

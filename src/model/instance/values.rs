@@ -119,6 +119,7 @@ impl Instance {
             Computed::CloudEscapedCount => cloud.escaped.count as f64,
             Computed::CloudEscapedMass => cloud.escaped.mass,
             Computed::OutletMassFlow(face) => cloud.escaped.mass_flow(face),
+            Computed::Deposited(face) => cloud.escaped.deposited[face.index()],
             Computed::EscapedThrough(face) => cloud.escaped.through[face.index()],
             Computed::CloudMeanResidenceTime => {
                 let e = cloud.escaped;

@@ -164,6 +164,18 @@ quantities! {
     OutletBottom: 1, Some(Computed::OutletMassFlow(Face::Bottom));
     /// Output: mass flow out through the top face over the last step \[kg/s\].
     OutletTop: 1, Some(Computed::OutletMassFlow(Face::Top));
+    /// Output: mass deposited on the west wall \[kg\].
+    DepositedWest: 1, Some(Computed::Deposited(Face::West));
+    /// Output: mass deposited on the east wall \[kg\].
+    DepositedEast: 1, Some(Computed::Deposited(Face::East));
+    /// Output: mass deposited on the south wall \[kg\].
+    DepositedSouth: 1, Some(Computed::Deposited(Face::South));
+    /// Output: mass deposited on the north wall \[kg\].
+    DepositedNorth: 1, Some(Computed::Deposited(Face::North));
+    /// Output: mass deposited on the bottom wall \[kg\].
+    DepositedBottom: 1, Some(Computed::Deposited(Face::Bottom));
+    /// Output: mass deposited on the top wall \[kg\].
+    DepositedTop: 1, Some(Computed::Deposited(Face::Top));
 }
 
 /// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
@@ -216,6 +228,8 @@ pub enum Computed {
     CloudMeanResidenceTime,
     /// The `Outlet*` quantities: the mass flow out through one face over the last step.
     OutletMassFlow(Face),
+    /// The `Deposited*` quantities: the mass deposited on one wall.
+    Deposited(Face),
 }
 
 impl Quantity {
@@ -246,6 +260,18 @@ impl Quantity {
             Face::North => Quantity::OutletNorth,
             Face::Bottom => Quantity::OutletBottom,
             Face::Top => Quantity::OutletTop,
+        }
+    }
+
+    /// The deposited-mass output of the wall `face`.
+    pub const fn deposited_on(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::DepositedWest,
+            Face::East => Quantity::DepositedEast,
+            Face::South => Quantity::DepositedSouth,
+            Face::North => Quantity::DepositedNorth,
+            Face::Bottom => Quantity::DepositedBottom,
+            Face::Top => Quantity::DepositedTop,
         }
     }
 

@@ -336,6 +336,27 @@ pub(super) fn declare_cloud_outputs(
             ))?;
         }
     }
+    if outputs.walls
+        && let Some(domain) = &cloud.domain
+    {
+        for face in domain.deposit_walls() {
+            b.declare(with(
+                Declaration::new(
+                    Quantity::deposited_on(face),
+                    format!("wall.{}.deposited_mass", face.name()),
+                    Output,
+                    format!(
+                        "Mass of the real particles deposited on cloud.domain's {} wall (they stop where they \
+                         reach it)",
+                        face.name()
+                    ),
+                )
+                .unit(Unit::Kilogram)
+                .domain(Domain::NonNegative),
+                &motion,
+            ))?;
+        }
+    }
     Ok(())
 }
 
