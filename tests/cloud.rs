@@ -567,3 +567,62 @@ fn parcels_that_reach_a_deposit_wall_stop_on_it_and_the_mass_balance_closes() {
     i.restore(&held).unwrap();
     assert_eq!(get(&mut i, "wall.bottom.deposited_mass"), deposited);
 }
+
+/// The scene of one parcel thrown at a reflecting east wall (restitution 0.5, friction 0.25) in
+/// still air, Stokes drag alone, and how many parcels.
+fn thrown_at_a_wall(extra: &str) -> String {
+    format!(
+        "[model]\nname = \"Bounce\"\n[cloud]\ncount = 1\nradius = 1e-4\ndensity = 2650.0\n\
+         initial_velocity = [5.0, 1.0, 0.0]\n[cloud.domain]\nmin = [-1.0, -1.0, -1.0]\nmax = [1.0, 1.0, 1.0]\n\
+         walls = {{ east = \"reflect\" }}\nrestitution = 0.5\nfriction = 0.25\n[effects.drag]\nlaw = \"stokes\"\n\
+         [solver]\ntolerance = 1e-12\n{extra}"
+    )
+}
+
+#[test]
+fn a_parcel_bounces_off_a_reflecting_wall_as_its_closed_form_says_whatever_the_communication_step() {
+    // Stokes drag in still air: each velocity component decays as e^(−t/τ), τ = m/(6π·μ·r), so
+    // the parcel reaches x = 1 at t_c = −τ·ln(1 − 1/(v0·τ)), leaves it with −e times its normal
+    // velocity and 1 − f times its tangential one, and relaxes from there.
+    let (r, rho, mu): (f64, f64, f64) = (1e-4, 2650.0, 1.8e-5);
+    let tau = rho * 4.0 / 3.0 * PI * r.powi(3) / (6.0 * PI * mu * r);
+    let (e, f, vx0, vy0) = (0.5, 0.25, 5.0, 1.0);
+    let t_c = -tau * (1.0 - 1.0 / (vx0 * tau)).ln();
+    let decay = |t: f64| (-t / tau).exp();
+    let end = 1.0;
+    let x = 1.0 - e * vx0 * decay(t_c) * tau * (1.0 - decay(end - t_c));
+    let y = vy0 * tau * (1.0 - decay(t_c)) + (1.0 - f) * vy0 * decay(t_c) * tau * (1.0 - decay(end - t_c));
+    let vx = -e * vx0 * decay(t_c) * decay(end - t_c);
+    for h in [0.1, 0.01, 0.001] {
+        let mut i = instance(&thrown_at_a_wall(""));
+        run(&mut i, (end / h).round() as usize, h);
+        let p = vector(&mut i, "particle[1].position");
+        let v = vector(&mut i, "particle[1].velocity");
+        assert_eq!(get_integer(&mut i, "cloud.count"), 1, "a reflected parcel stays");
+        assert_eq!(get_integer(&mut i, "cloud.escaped_count"), 0);
+        for (got, want, what) in [(p[0], x, "x"), (p[1], y, "y"), (v[0], vx, "vx")] {
+            assert!((got / want - 1.0).abs() < 1e-9, "h = {h}: {what} = {got} against {want}");
+        }
+    }
+}
+
+#[test]
+fn a_parcel_that_comes_to_rest_on_a_reflecting_floor_stays_on_it() {
+    // Dropped onto a floor that returns half its speed: it bounces ever lower, then rests on the
+    // floor without going through it or stopping the run.
+    let text = "[model]\nname = \"Rest\"\n[cloud]\ncount = 1\nradius = 2e-4\ndensity = 2650.0\n\
+                initial_position = [0.0, 0.0, 0.05]\n[cloud.domain]\nmin = [-1.0, -1.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n\
+                walls = { bottom = \"reflect\" }\nrestitution = 0.5\n[effects.gravity]\n";
+    let mut i = instance(text);
+    let mut lowest = f64::INFINITY;
+    for _ in 0..100 {
+        run(&mut i, 1, 0.05);
+        let z = get(&mut i, "particle[1].position.z");
+        assert!(z >= 0.0, "through the floor: z = {z}");
+        lowest = lowest.min(z);
+    }
+    assert_eq!(get_integer(&mut i, "cloud.count"), 1);
+    assert!(get(&mut i, "particle[1].position.z") < 1e-6, "it rests on the floor");
+    assert!(get(&mut i, "particle[1].velocity.z").abs() < 1e-3);
+    assert_eq!(lowest, 0.0);
+}

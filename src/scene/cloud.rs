@@ -128,17 +128,21 @@ pub enum WallLaw {
     Pass,
     /// The parcel stops on the wall, its mass counted in `wall.<face>.deposited_mass`.
     Deposit,
+    /// The parcel bounces off the wall where it reaches it: its normal velocity times
+    /// −`wall.restitution`, its tangential velocity times 1 − `wall.friction`.
+    Reflect,
 }
 
 impl WallLaw {
     /// Every law, by the name a scene uses.
-    pub const ALL: [WallLaw; 2] = [WallLaw::Pass, WallLaw::Deposit];
+    pub const ALL: [WallLaw; 3] = [WallLaw::Pass, WallLaw::Deposit, WallLaw::Reflect];
 
     /// The name a scene uses.
     pub const fn name(self) -> &'static str {
         match self {
             WallLaw::Pass => "pass",
             WallLaw::Deposit => "deposit",
+            WallLaw::Reflect => "reflect",
         }
     }
 }
@@ -156,6 +160,8 @@ pub struct CloudDomain {
     /// Each face's wall law, in [`Face::ALL`] order ([`WallLaw::Pass`] for an outlet and for a face
     /// the scene says nothing of).
     pub walls: [WallLaw; 6],
+    /// The start values of `wall.restitution` and `wall.friction` (with a wall that reflects).
+    pub reflection: Option<(Located<f64>, Located<f64>)>,
 }
 
 impl CloudDomain {
@@ -230,6 +236,10 @@ pub struct DomainSection {
     pub faces: Vec<Spanned<String>>,
     /// The wall law of faces that are not outlets, by face name.
     pub walls: Option<std::collections::BTreeMap<Spanned<String>, Spanned<String>>>,
+    /// The reflecting walls' normal restitution (default 1: elastic).
+    pub restitution: Option<Spanned<f64>>,
+    /// The reflecting walls' tangential friction (default 0: none).
+    pub friction: Option<Spanned<f64>>,
 }
 
 /// Reads the `[cloud]` table.
@@ -316,7 +326,18 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
                 }
                 walls[face.index()] = w;
             }
-            let domain = CloudDomain { min, max, faces, walls };
+            let reflection = if walls.contains(&WallLaw::Reflect) {
+                Some((Located::new(d.restitution, 1.0), Located::new(d.friction, 0.0)))
+            } else if let Some(given) = d.restitution.as_ref().or(d.friction.as_ref()) {
+                return Err(source.error(
+                    Some(given.span()),
+                    "cloud.domain",
+                    "restitution and friction are the reflecting walls': add a \"reflect\" wall to cloud.domain.walls",
+                ));
+            } else {
+                None
+            };
+            let domain = CloudDomain { min, max, faces, walls, reflection };
             reader.inside(&domain, &initial_position, span)?;
             Some(domain)
         }

@@ -141,7 +141,8 @@ fn bad_clouds_are_refused_with_the_line_and_the_key() {
     refused(&cloud("[outputs]\ncloud = [\"outlets\"]\n"), 6, "outputs.cloud", "needs cloud.domain.faces");
     let walled = |walls: &str| cloud(&format!("{boxed}faces = [\"top\"]\nwalls = {{ {walls} }}\n"));
     refused(&walled("top = \"deposit\""), 9, "cloud.domain.walls.top", "is an outlet");
-    refused(&walled("bottom = \"reflect\""), 9, "cloud.domain.walls.bottom", "one of: pass, deposit");
+    refused(&walled("bottom = \"bounce\""), 9, "cloud.domain.walls.bottom", "one of: pass, deposit, reflect");
+    refused(&cloud(&format!("{boxed}restitution = 0.5\n")), 8, "cloud.domain", "add a \"reflect\" wall");
     refused(&walled("floor = \"deposit\""), 9, "cloud.domain.walls.floor", "unknown face");
     refused(
         &format!("{}[outputs]\ncloud = [\"walls\"]\n", walled("bottom = \"pass\"")),

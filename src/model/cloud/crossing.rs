@@ -137,6 +137,7 @@ mod tests {
             max: [0.5e-3, 1.0, 1.0],
             faces: vec![],
             walls: [crate::scene::WallLaw::Pass; 6],
+            reflection: None,
         };
         let v0 = 1.0;
         let start = motion([0.0; 3], [v0, 0.0, 0.0]);
@@ -169,6 +170,7 @@ mod tests {
             max: [0.5, 1.0, 0.01],
             faces: vec![],
             walls: [crate::scene::WallLaw::Pass; 6],
+            reflection: None,
         };
         let start = motion([0.0; 3], [10.0, 0.0, 1.0]);
         let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);

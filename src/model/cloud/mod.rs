@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::physics::{Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
-use crate::scene::{CloudScene, Face, ScalarSpec, VectorSpec};
+use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 use crate::solver::{Integrator, State};
 use step::Scratch;
 
@@ -38,6 +38,17 @@ pub const PARALLEL_FROM: usize = 1024;
 /// Parcels per parallel task and per partial sum. Fixed, so that the sums are the same for
 /// every thread count.
 const CHUNK: usize = 256;
+
+/// The domain a step keeps the parcels in, with the reflecting walls' parameters as they are now.
+#[derive(Clone, Copy, Debug)]
+pub struct Boundary<'a> {
+    /// The box and its faces' laws.
+    pub domain: &'a CloudDomain,
+    /// `wall.restitution` (1 where no wall reflects).
+    pub restitution: f64,
+    /// `wall.friction` (0 where no wall reflects).
+    pub friction: f64,
+}
 
 /// What a parcel's motion is between steps.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]

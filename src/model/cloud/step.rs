@@ -10,7 +10,12 @@ use crate::scene::{CloudDomain, Face, WallLaw};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
-use super::{CHUNK, Cloud, Motion, crossing};
+use super::{Boundary, CHUNK, Cloud, Motion, crossing};
+
+/// At most this many bounces of one parcel in one step; then it rests on the wall.
+const MAX_BOUNCES: usize = 8;
+/// A bounce this close (as a fraction of the step) to the step's end ends the step on the wall.
+const RESTING: f64 = 1e-12;
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -61,7 +66,7 @@ impl Cloud {
         a_f: Vec3,
         template: Integrator,
         h: f64,
-        domain: Option<&CloudDomain>,
+        boundary: Option<Boundary>,
         times: (f64, f64),
         pool: Option<&ThreadPool>,
     ) -> Result<(), (usize, SolveError)> {
@@ -120,12 +125,20 @@ impl Cloud {
         self.steps = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
         self.escaped.last_through = [0.0; 6];
         self.escaped.last_step = h;
-        let next = &scratch.next;
         let gone = &mut scratch.gone;
         gone.clear();
-        if let Some(domain) = domain {
-            gone.extend(next[..active].iter().map(|m| !domain.contains(m.position)));
+        if let Some(boundary) = boundary {
+            gone.extend(scratch.next[..active].iter().map(|m| !boundary.domain.contains(m.position)));
+            let next = &mut scratch.next;
+            for s in 0..active {
+                if !gone[s] {
+                    continue;
+                }
+                let problem = frozen.problem(&self.particles[s]);
+                gone[s] = !self.meet_walls(s, &mut next[s], &problem, template, h, boundary, times);
+            }
         }
+        let next = &scratch.next;
         if !gone.iter().any(|g| *g) {
             if active == self.motion.len() {
                 std::mem::swap(&mut self.motion, &mut scratch.next);
@@ -135,30 +148,6 @@ impl Cloud {
             }
             self.scratch = scratch;
             return Ok(());
-        }
-        let domain = domain.expect("only a domain removes parcels");
-        let next = &mut scratch.next;
-        for s in (0..active).filter(|&s| gone[s]) {
-            let start = self.motion[s];
-            let problem = frozen.problem(&self.particles[s]);
-            let (time, face) = match crossing::locate(&start, &next[s], &problem, template, h, domain) {
-                Some(c) => {
-                    // The parcel stays where and as it left.
-                    next[s] = c.motion;
-                    (c.time, c.face)
-                }
-                None => straight_crossing(&start, &next[s], domain, h),
-            };
-            match domain.walls[face.index()] {
-                WallLaw::Pass => self.record_escape(s, face, t_of(times, time)),
-                WallLaw::Deposit => {
-                    // It stops on the wall.
-                    let c = face.index() / 2;
-                    next[s].position[c] = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
-                    next[s].velocity = [0.0; 3];
-                    self.escaped.deposited[face.index()] += self.parcel_size * self.particle(s).mass();
-                }
-            }
         }
         // The stable partition: the parcels still in the cloud keep their order, those that just
         // left follow, then those that left before.
@@ -178,6 +167,85 @@ impl Cloud {
         self.active = gone.iter().filter(|g| !**g).count();
         self.scratch = scratch;
         Ok(())
+    }
+
+    /// What the walls do with the parcel in slot `s`, which ended the step of `h` at `end`
+    /// outside the domain: located where it reaches a face, it leaves (through an outlet or a
+    /// `pass` face), stops on a `deposit` wall, or bounces off a `reflect` wall and goes on to the
+    /// step's end, bouncing again where it must. `end` becomes its motion at the step's end, or
+    /// where it left; returns whether it is still in the cloud.
+    #[allow(clippy::too_many_arguments)]
+    fn meet_walls(
+        &mut self,
+        s: usize,
+        end: &mut Motion,
+        problem: &Problem,
+        template: Integrator,
+        h: f64,
+        boundary: Boundary,
+        times: (f64, f64),
+    ) -> bool {
+        let domain = boundary.domain;
+        let mut start = self.motion[s];
+        let mut begin = 0.0;
+        for bounce in 0.. {
+            let rest = h - begin;
+            let (time, face, mut at) = match crossing::locate(&start, end, problem, template, rest, domain) {
+                Some(c) => (c.time, c.face, c.motion),
+                None => {
+                    let (time, face) = straight_crossing(&start, end, domain, rest);
+                    (time, face, *end)
+                }
+            };
+            let c = face.index() / 2;
+            let wall = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
+            match domain.walls[face.index()] {
+                WallLaw::Pass => {
+                    // It stays where and as it left.
+                    *end = at;
+                    self.record_escape(s, face, t_of(times, begin + time));
+                    return false;
+                }
+                WallLaw::Deposit => {
+                    at.position[c] = wall;
+                    at.velocity = [0.0; 3];
+                    *end = at;
+                    self.escaped.deposited[face.index()] += self.parcel_size * self.particle(s).mass();
+                    return false;
+                }
+                WallLaw::Reflect => {
+                    at.position[c] = wall;
+                    for (k, v) in at.velocity.iter_mut().enumerate() {
+                        *v *= if k == c { -boundary.restitution } else { 1.0 - boundary.friction };
+                    }
+                    // Velocity Verlet's carried acceleration belongs to the velocity before the bounce.
+                    at.carried = [f64::NAN; 3];
+                    begin += time;
+                    let rest = h - begin;
+                    if bounce >= MAX_BOUNCES || rest <= RESTING * h {
+                        // Bouncing ever lower against the wall (each bounce a shorter flight): it
+                        // rests on it for the rest of the step, without its normal velocity.
+                        at.velocity[c] = 0.0;
+                        *end = at;
+                        return true;
+                    }
+                    let mut integrator = at.integrator(template);
+                    let Ok((state, _)) = integrator.advance(problem, &at.state(), rest) else {
+                        at.velocity[c] = 0.0;
+                        *end = at;
+                        return true;
+                    };
+                    let mut after = at;
+                    after.remember(&state, &integrator);
+                    *end = after;
+                    if domain.contains(after.position) {
+                        return true;
+                    }
+                    start = at;
+                }
+            }
+        }
+        unreachable!("every bounce returns or goes on")
     }
 
     /// Counts the parcel in slot `s`, which left through `face` after `residence` seconds of

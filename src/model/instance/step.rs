@@ -6,6 +6,7 @@ use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
 use super::super::body::Body;
+use super::super::cloud::Boundary;
 use super::super::layout::Quantity;
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
@@ -119,15 +120,19 @@ impl Instance {
         }
         let forces = self.forces();
         let layout = Arc::clone(&self.layout);
-        let domain = layout.cloud.as_ref().and_then(|c| c.domain.as_ref());
+        let boundary = layout.cloud.as_ref().and_then(|c| c.domain.as_ref()).map(|domain| Boundary {
+            domain,
+            restitution: self.quantity(Quantity::WallRestitution, 0).unwrap_or(1.0),
+            friction: self.quantity(Quantity::WallFriction, 0).unwrap_or(0.0),
+        });
         let template = self.solver;
         let start = self.start_time;
         let threads = self.threads();
         let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
         let parallel = cloud.is_parallel();
-        let advanced = self
-            .workers
-            .run(threads, parallel, |pool| cloud.advance(&fluid, &forces, a_f, template, h, domain, (t, start), pool));
+        let advanced = self.workers.run(threads, parallel, |pool| {
+            cloud.advance(&fluid, &forces, a_f, template, h, boundary, (t, start), pool)
+        });
         match advanced {
             Ok(()) => {}
             Err((parcel, e @ SolveError::Unstable { .. })) => {

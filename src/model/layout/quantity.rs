@@ -106,6 +106,10 @@ quantities! {
     CloudInitialPosition: 3, None;
     /// Parameter: the one initial velocity of every parcel \[m/s\].
     CloudInitialVelocity: 3, None;
+    /// Parameter: the reflecting walls' normal restitution \[1\].
+    WallRestitution: 1, None;
+    /// Parameter: the reflecting walls' tangential friction \[1\].
+    WallFriction: 1, None;
     /// Parameter: threads of the instance's own pool for a cloud's step and sums (0: one per core).
     CloudThreads: 1, None;
     /// Calculated parameter, per parcel: its radius \[m\].

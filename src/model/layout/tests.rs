@@ -21,6 +21,10 @@ fn a_start_value_outside_its_domain_names_the_line_and_the_key() {
     let text = "[model]\nname = \"A\"\n[fluid]\nvelocity = [0.0, nan, 1.0]\n";
     let e = Layout::build(&Scene::parse("bad.toml", text).unwrap()).unwrap_err();
     assert_eq!(e.to_string(), "bad.toml:4: fluid.velocity: fluid.velocity[1] = NaN must be a finite number");
+    let text = "[model]\nname = \"A\"\n[cloud]\ncount = 1\n[cloud.domain]\nmin = [-1.0, -1.0, -1.0]\n\
+                max = [1.0, 1.0, 1.0]\nwalls = { top = \"reflect\" }\nrestitution = 1.5\n";
+    let e = Layout::build(&Scene::parse("bad.toml", text).unwrap()).unwrap_err();
+    assert_eq!((e.line, e.key.as_str()), (Some(9), "cloud.domain.restitution"), "{e}");
     let text = "[model]\nname = \"A\"\n[solver]\ntolerance = 0.5\n";
     let e = Layout::build(&Scene::parse("bad.toml", text).unwrap()).unwrap_err();
     assert!(e.to_string().starts_with("bad.toml:4: solver.tolerance: solver.tolerance = 0.5 is out of range"), "{e}");

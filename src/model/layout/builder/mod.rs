@@ -291,6 +291,32 @@ impl Layout {
                 .domain(Domain::Range { min: 0.0, max: MAX_THREADS as f64 })
                 .start(&cloud.threads, "cloud.threads"),
             )?;
+            if let Some((restitution, friction)) = cloud.domain.as_ref().and_then(|d| d.reflection.as_ref()) {
+                b.declare(
+                    Declaration::new(
+                        Quantity::WallRestitution,
+                        "wall.restitution",
+                        Parameter,
+                        "Normal restitution of the reflecting walls (0...1): a parcel leaves a wall with -restitution \
+                         times the normal velocity it reached it with",
+                    )
+                    .unit(Unit::One)
+                    .domain(Domain::Range { min: 0.0, max: 1.0 })
+                    .start(restitution, "cloud.domain.restitution"),
+                )?;
+                b.declare(
+                    Declaration::new(
+                        Quantity::WallFriction,
+                        "wall.friction",
+                        Parameter,
+                        "Tangential friction of the reflecting walls (0...1): a parcel leaves a wall with 1 - friction \
+                         times the tangential velocity it reached it with",
+                    )
+                    .unit(Unit::One)
+                    .domain(Domain::Range { min: 0.0, max: 1.0 })
+                    .start(friction, "cloud.domain.friction"),
+                )?;
+            }
         }
 
         // Outputs, with what each is computed from.
