@@ -121,7 +121,9 @@ def test_the_forward_model_and_the_observable(fmu):
     assert abs(float(top["total"]) / (column.parcel_size * masses.sum()) - 1) < 1e-13
     # The fall distances of the classes still in the column, and the curve: the reference model's.
     reference = example.reference_fall(column, radii, experiment.times)
-    inside = top["fall"] <= column.height
+    # A class on the pan stops there (its crossing located on its integration): it has fallen
+    # exactly the column's height, where the reference goes on falling.
+    inside = top["fall"] < column.height
     assert inside.any() and (~inside).any()
     np.testing.assert_allclose(top["fall"][inside], reference[inside], rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(curve, example.settled_fraction(masses, reference, column.height), rtol=0, atol=1e-9)
@@ -131,7 +133,7 @@ def test_the_forward_model_and_the_observable(fmu):
     # where a parcel starts); W is its mean over the start heights.
     settled = []
     for z0, (fall, balance) in zip(heights, balances, strict=True):
-        still = fall <= z0 - column.floor
+        still = fall < z0 - column.floor
         np.testing.assert_allclose(fall[still], top["fall"][still], rtol=1e-9, atol=1e-12)
         expected = masses @ (top["fall"] > z0 - column.floor) / masses.sum()
         np.testing.assert_allclose(balance, expected, rtol=1e-12, atol=1e-15)
