@@ -1,11 +1,14 @@
 //! Where and when a parcel leaves the domain: located on the parcel's own integration, not on the
 //! straight line between two communication points.
 //!
-//! A parcel that ends a step outside the box is integrated again from the step's start, by the
-//! same method from the same memory, to trial times inside the step: the crossing time is the
-//! root of its distance beyond the face, bracketed between a time at which it is inside and one
-//! at which it is outside and narrowed by the Illinois variant of regula falsi (a bisection
-//! where that stalls). The crossing therefore has the method's own accuracy whatever the
+//! A parcel that ends a step outside the box is integrated again, by the same method from the
+//! same memory, to trial times inside the step: the crossing time is the root of its distance
+//! beyond the face, bracketed between a time at which it is inside and one at which it is
+//! outside. Each trial is the root of the cubic Hermite interpolant of that distance on the
+//! bracket (the positions and velocities at its ends), then a trial just across the root from
+//! the last, so that the bracket shrinks from both ends (a bisection where neither lands inside
+//! it); each integrates on from the latest time known to be inside. Three to five trials narrow
+//! the bracket to 1e-13 of the step. The crossing therefore has the method's own accuracy whatever the
 //! communication step: a residence time or a state at the face does not move with h beyond the
 //! integration's tolerance. Only the parcels that leave in a step pay for it, once each.
 
@@ -16,7 +19,7 @@ use super::Motion;
 
 /// The bracket is narrowed until it is this fraction of the step.
 const RELATIVE_WIDTH: f64 = 1e-13;
-/// At most this many trial integrations per crossing (Illinois takes about ten).
+/// At most this many trial integrations per crossing (three to five is usual).
 const MAX_TRIALS: usize = 80;
 
 /// A located crossing.
@@ -45,6 +48,31 @@ fn beyond(domain: &CloudDomain, position: &[f64; 3]) -> Option<(Face, f64)> {
     worst
 }
 
+/// How fast the distance beyond `face` grows for `m` \[m/s\].
+fn rate_beyond(face: Face, m: &Motion) -> f64 {
+    let c = face.index() / 2;
+    if face.index() % 2 == 1 { m.velocity[c] } else { -m.velocity[c] }
+}
+
+/// The root in (0, 1) of the cubic Hermite interpolant with values `g0` ≤ 0 and `g1` > 0 and
+/// slopes `d0` and `d1` (per unit of the interval) at its ends, by bisection on the polynomial
+/// (no integration); `None` where the interpolant does not change sign as the values do.
+fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> Option<f64> {
+    let p = |u: f64| {
+        let (u2, u3) = (u * u, u * u * u);
+        (2.0 * u3 - 3.0 * u2 + 1.0) * g0 + (u3 - 2.0 * u2 + u) * d0 + (-2.0 * u3 + 3.0 * u2) * g1 + (u3 - u2) * d1
+    };
+    if !(g0 <= 0.0 && g1 > 0.0 && d0.is_finite() && d1.is_finite()) {
+        return None;
+    }
+    let (mut a, mut b) = (0.0, 1.0);
+    for _ in 0..60 {
+        let m = 0.5 * (a + b);
+        if p(m) > 0.0 { b = m } else { a = m }
+    }
+    Some(0.5 * (a + b))
+}
+
 /// Signed distance of `position` beyond `face` (> 0 outside it).
 fn distance_beyond(domain: &CloudDomain, face: Face, position: &[f64; 3]) -> f64 {
     let c = face.index() / 2;
@@ -62,52 +90,66 @@ pub(super) fn locate(
     h: f64,
     domain: &CloudDomain,
 ) -> Option<Crossing> {
-    let at = |time: f64| -> Option<Motion> {
-        let mut integrator = start.integrator(template);
-        let (state, _): (State, _) = integrator.advance(problem, &start.state(), time).ok()?;
-        let mut m = *start;
-        m.remember(&state, &integrator);
-        Some(m)
+    // A trial integrates on from the latest time known to be inside, by the same method with the
+    // memory it had there: ever shorter integrations as the bracket narrows.
+    let from = |m: &Motion, span: f64| -> Option<Motion> {
+        let mut integrator = m.integrator(template);
+        let (state, _): (State, _) = integrator.advance(problem, &m.state(), span).ok()?;
+        let mut after = *m;
+        after.remember(&state, &integrator);
+        Some(after)
     };
     let (mut face, _) = beyond(domain, &end.position)?;
     let (mut lo, mut hi) = (0.0, h);
     let (mut lo_motion, mut hi_motion) = (*start, *end);
-    let (mut g_lo, mut g_hi) =
-        (distance_beyond(domain, face, &start.position), distance_beyond(domain, face, &end.position));
-    // Which end was kept last, for Illinois's halving of the other end's value.
-    let mut kept = 0i8;
+    let side = |face: Face, m: &Motion| (distance_beyond(domain, face, &m.position), rate_beyond(face, m));
+    let (mut g_lo, mut r_lo) = side(face, start);
+    let (mut g_hi, mut r_hi) = side(face, end);
+    // The next trial planned just across the root from the last (see below), and the bracket's
+    // width two trials ago (a bisection where the bracket has not halved since).
+    let mut planned: Option<f64> = None;
+    let mut widths = [f64::INFINITY; 2];
     for _ in 0..MAX_TRIALS {
-        if hi - lo <= RELATIVE_WIDTH * h {
+        let width = hi - lo;
+        // Narrow enough: a fraction of the step, or the time the parcel takes to move a few units
+        // of the last place of the face's coordinate, where the distance cannot resolve more.
+        let c = face.index() / 2;
+        let wall = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
+        let resolution = 4.0 * f64::EPSILON * wall.abs() / r_hi.abs().max(r_lo.abs()).max(f64::MIN_POSITIVE);
+        if width <= (RELATIVE_WIDTH * h).max(resolution) {
             break;
         }
-        let secant = if g_hi > g_lo { lo - g_lo * (hi - lo) / (g_hi - g_lo) } else { f64::NAN };
-        // Regula falsi where it lands well inside the bracket, else its middle.
-        let margin = 0.01 * (hi - lo);
-        let time = if secant > lo + margin && secant < hi - margin { secant } else { 0.5 * (lo + hi) };
-        let m = at(time)?;
+        let inside = |t: &f64| *t > lo && *t < hi;
+        let stalled = width > 0.5 * widths[0];
+        widths = [widths[1], width];
+        let time = if stalled {
+            0.5 * (lo + hi)
+        } else {
+            planned
+                .take()
+                .filter(inside)
+                .or_else(|| hermite_root(g_lo, r_lo * width, g_hi, r_hi * width).map(|u| lo + u * width).filter(inside))
+                .unwrap_or(0.5 * (lo + hi))
+        };
+        let m = from(&lo_motion, time - lo)?;
+        // The next trial goes past the root as this one's slope puts it, by a tenth more (and by
+        // at least the resolution): on the other side, so that the bracket shrinks from both ends.
+        let nudge = (0.25 * RELATIVE_WIDTH * h).max(resolution);
         match beyond(domain, &m.position) {
             Some((crossed, _)) => {
                 if crossed != face {
                     // Beyond another face already: that one was crossed first.
                     face = crossed;
-                    g_lo = distance_beyond(domain, face, &lo_motion.position);
+                    (g_lo, r_lo) = side(face, &lo_motion);
                 }
-                hi = time;
-                hi_motion = m;
-                g_hi = distance_beyond(domain, face, &m.position);
-                if kept == 1 {
-                    g_lo *= 0.5;
-                }
-                kept = 1;
+                (hi, hi_motion) = (time, m);
+                (g_hi, r_hi) = side(face, &m);
+                planned = (r_hi > 0.0).then(|| hi - 1.1 * g_hi / r_hi - nudge);
             }
             None => {
-                lo = time;
-                lo_motion = m;
-                g_lo = distance_beyond(domain, face, &m.position);
-                if kept == -1 {
-                    g_hi *= 0.5;
-                }
-                kept = -1;
+                (lo, lo_motion) = (time, m);
+                (g_lo, r_lo) = side(face, &m);
+                planned = (r_lo > 0.0).then(|| lo - 1.1 * g_lo / r_lo + nudge);
             }
         }
     }
