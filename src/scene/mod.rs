@@ -10,6 +10,7 @@
 //!
 //! The scene the default `ParticleDrag.fmu` is built from is [`DEFAULT_SCENE`].
 
+mod boundary;
 pub mod cloud;
 mod domain;
 pub mod effects;
@@ -19,7 +20,8 @@ pub mod schema;
 
 use std::ops::Range;
 
-pub use cloud::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec, WallLaw};
+pub use boundary::{CloudDomain, Face, WallLaw};
+pub use cloud::{CloudScene, ScalarSpec, VectorSpec};
 pub use domain::Domain;
 pub use effects::{DeclaredEffect, Effects};
 pub use error::SceneError;

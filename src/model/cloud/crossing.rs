@@ -7,10 +7,11 @@
 //! outside. Each trial is the root of the cubic Hermite interpolant of that distance on the
 //! bracket (the positions and velocities at its ends), then a trial just across the root from
 //! the last, so that the bracket shrinks from both ends (a bisection where neither lands inside
-//! it); each integrates on from the latest time known to be inside. Three to five trials narrow
-//! the bracket to 1e-13 of the step. The crossing therefore has the method's own accuracy whatever the
-//! communication step: a residence time or a state at the face does not move with h beyond the
-//! integration's tolerance. Only the parcels that leave in a step pay for it, once each.
+//! it); each integrates on from the latest time known to be inside. Two to four trial
+//! integrations narrow the bracket to 1e-13 of the step. The crossing therefore has the method's
+//! own accuracy whatever the communication step: a residence time or a state at the face does
+//! not move with h beyond the integration's tolerance. Only the parcels that leave in a step pay
+//! for it, once each.
 
 use crate::scene::{CloudDomain, Face};
 use crate::solver::{Integrator, Method, Problem, State};
@@ -19,7 +20,7 @@ use super::Motion;
 
 /// The bracket is narrowed until it is this fraction of the step.
 const RELATIVE_WIDTH: f64 = 1e-13;
-/// At most this many trial integrations per crossing (three to five is usual).
+/// At most this many trial integrations per crossing (two to four is usual).
 const MAX_TRIALS: usize = 80;
 
 /// A located crossing.

@@ -3,9 +3,10 @@
 
 use crate::scene::{CloudScene, Domain, Face, ScalarSpec, Scene, SceneError, VectorSpec};
 
+use super::super::super::cloud::PARALLEL_FROM;
 use super::super::super::variables::{BaseType, Causality, Unit};
 use super::super::{EffectVariables, Quantity};
-use super::{Builder, Declaration};
+use super::{Builder, Declaration, MAX_THREADS};
 
 /// The cloud's parameters, in layout order.
 pub(super) const CLOUD_PARAMETERS: [Quantity; 13] = [
@@ -426,6 +427,54 @@ pub(super) fn declare_parcel_outputs(b: &mut Builder, scene: &Scene, drag_depend
                 .unit(Unit::One)
                 .domain(Domain::NonNegative);
         b.declare_parcels(per(d, drag_depends))?;
+    }
+    Ok(())
+}
+
+/// The cloud's controls: its threads and, with a reflecting wall, the walls' restitution and
+/// friction.
+pub(super) fn declare_cloud_controls(b: &mut Builder, cloud: &CloudScene) -> Result<(), SceneError> {
+    use Causality::Parameter;
+    b.declare(
+        Declaration::new(
+            Quantity::CloudThreads,
+            "cloud.threads",
+            Parameter,
+            format!(
+                "Threads of this instance for the cloud's step and sums, from {PARALLEL_FROM} parcels on \
+                 (0 = RAYON_NUM_THREADS if set, else one per core; 1 = the calling thread only); \
+                 no output depends on it"
+            ),
+        )
+        .base(BaseType::Integer)
+        .domain(Domain::Range { min: 0.0, max: MAX_THREADS as f64 })
+        .start(&cloud.threads, "cloud.threads"),
+    )?;
+    if let Some((restitution, friction)) = cloud.domain.as_ref().and_then(|d| d.reflection.as_ref()) {
+        b.declare(
+            Declaration::new(
+                Quantity::WallRestitution,
+                "wall.restitution",
+                Parameter,
+                "Normal restitution of the reflecting walls (0...1): a parcel leaves a wall with -restitution \
+                 times the normal velocity it reached it with",
+            )
+            .unit(Unit::One)
+            .domain(Domain::Range { min: 0.0, max: 1.0 })
+            .start(restitution, "cloud.domain.restitution"),
+        )?;
+        b.declare(
+            Declaration::new(
+                Quantity::WallFriction,
+                "wall.friction",
+                Parameter,
+                "Tangential friction of the reflecting walls (0...1): a parcel leaves a wall with 1 - friction \
+                 times the tangential velocity it reached it with",
+            )
+            .unit(Unit::One)
+            .domain(Domain::Range { min: 0.0, max: 1.0 })
+            .start(friction, "cloud.domain.friction"),
+        )?;
     }
     Ok(())
 }

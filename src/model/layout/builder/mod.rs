@@ -10,12 +10,12 @@ use crate::solver::MethodKind;
 
 mod cloud;
 
-use super::super::cloud::PARALLEL_FROM;
-
 use super::super::variables::{BaseType, Causality, Initial, Unit, Variability};
 use super::parcels::ParcelBlock;
 use super::{EffectVariables, Layout, Quantity, Variable};
-use cloud::{CLOUD_PARAMETERS, declare_cloud_outputs, declare_cloud_parameters, declare_parcel_outputs};
+use cloud::{
+    CLOUD_PARAMETERS, declare_cloud_controls, declare_cloud_outputs, declare_cloud_parameters, declare_parcel_outputs,
+};
 
 /// The most threads `cloud.threads` may ask for.
 pub const MAX_THREADS: usize = 1024;
@@ -276,47 +276,7 @@ impl Layout {
             .start(&scene.solver.step, "solver.step"),
         )?;
         if let Some(cloud) = &scene.cloud {
-            b.declare(
-                Declaration::new(
-                    Quantity::CloudThreads,
-                    "cloud.threads",
-                    Parameter,
-                    format!(
-                        "Threads of this instance for the cloud's step and sums, from {PARALLEL_FROM} parcels on \
-                         (0 = RAYON_NUM_THREADS if set, else one per core; 1 = the calling thread only); \
-                         no output depends on it"
-                    ),
-                )
-                .base(BaseType::Integer)
-                .domain(Domain::Range { min: 0.0, max: MAX_THREADS as f64 })
-                .start(&cloud.threads, "cloud.threads"),
-            )?;
-            if let Some((restitution, friction)) = cloud.domain.as_ref().and_then(|d| d.reflection.as_ref()) {
-                b.declare(
-                    Declaration::new(
-                        Quantity::WallRestitution,
-                        "wall.restitution",
-                        Parameter,
-                        "Normal restitution of the reflecting walls (0...1): a parcel leaves a wall with -restitution \
-                         times the normal velocity it reached it with",
-                    )
-                    .unit(Unit::One)
-                    .domain(Domain::Range { min: 0.0, max: 1.0 })
-                    .start(restitution, "cloud.domain.restitution"),
-                )?;
-                b.declare(
-                    Declaration::new(
-                        Quantity::WallFriction,
-                        "wall.friction",
-                        Parameter,
-                        "Tangential friction of the reflecting walls (0...1): a parcel leaves a wall with 1 - friction \
-                         times the tangential velocity it reached it with",
-                    )
-                    .unit(Unit::One)
-                    .domain(Domain::Range { min: 0.0, max: 1.0 })
-                    .start(friction, "cloud.domain.friction"),
-                )?;
-            }
+            declare_cloud_controls(&mut b, cloud)?;
         }
 
         // Outputs, with what each is computed from.

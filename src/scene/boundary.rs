@@ -1,0 +1,212 @@
+//! The cloud's domain: its box, the faces that are outlets, and what the other faces (the walls)
+//! do with a parcel that reaches them.
+
+use std::ops::Range;
+
+use toml::Spanned;
+
+use super::error::Source;
+use super::{Located, SceneError};
+
+/// A face of the cloud's domain, by the axis it is normal to and its side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Face {
+    /// x = min.
+    West,
+    /// x = max.
+    East,
+    /// y = min.
+    South,
+    /// y = max.
+    North,
+    /// z = min.
+    Bottom,
+    /// z = max.
+    Top,
+}
+
+impl Face {
+    /// Every face, in the order of their outputs.
+    pub const ALL: [Face; 6] = [Face::West, Face::East, Face::South, Face::North, Face::Bottom, Face::Top];
+
+    /// The name a scene and an output use.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Face::West => "west",
+            Face::East => "east",
+            Face::South => "south",
+            Face::North => "north",
+            Face::Bottom => "bottom",
+            Face::Top => "top",
+        }
+    }
+
+    /// The face's position in [`Face::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The face normal to `axis` (0, 1, 2) on the `high` side or the low one.
+    pub const fn of(axis: usize, high: bool) -> Face {
+        Face::ALL[2 * axis + high as usize]
+    }
+}
+
+/// What a face that is not an outlet does with a parcel that reaches it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallLaw {
+    /// The parcel leaves, counted only in the totals (`cloud.escaped_*`): a face that the scene
+    /// says nothing of.
+    Pass,
+    /// The parcel stops on the wall, its mass counted in `wall.<face>.deposited_mass`.
+    Deposit,
+    /// The parcel bounces off the wall where it reaches it: its normal velocity times
+    /// −`wall.restitution`, its tangential velocity times 1 − `wall.friction`.
+    Reflect,
+}
+
+impl WallLaw {
+    /// Every law, by the name a scene uses.
+    pub const ALL: [WallLaw; 3] = [WallLaw::Pass, WallLaw::Deposit, WallLaw::Reflect];
+
+    /// The name a scene uses.
+    pub const fn name(self) -> &'static str {
+        match self {
+            WallLaw::Pass => "pass",
+            WallLaw::Deposit => "deposit",
+            WallLaw::Reflect => "reflect",
+        }
+    }
+}
+
+/// The box that bounds a cloud: a parcel that leaves it is removed and counted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CloudDomain {
+    /// The low corner \[m\].
+    pub min: [f64; 3],
+    /// The high corner \[m\].
+    pub max: [f64; 3],
+    /// The faces whose escaped mass (and, where the outputs ask for it, mass flow) is an output
+    /// of its own: the outlets, each listed once.
+    pub faces: Vec<Face>,
+    /// Each face's wall law, in [`Face::ALL`] order ([`WallLaw::Pass`] for an outlet and for a face
+    /// the scene says nothing of).
+    pub walls: [WallLaw; 6],
+    /// The start values of `wall.restitution` and `wall.friction` (with a wall that reflects).
+    pub reflection: Option<(Located<f64>, Located<f64>)>,
+}
+
+impl CloudDomain {
+    /// The faces whose wall law is [`WallLaw::Deposit`], in [`Face::ALL`] order.
+    pub fn deposit_walls(&self) -> impl Iterator<Item = Face> + '_ {
+        Face::ALL.into_iter().filter(|f| self.walls[f.index()] == WallLaw::Deposit)
+    }
+
+    /// Whether `x` is inside (boundary included).
+    pub fn contains(&self, x: [f64; 3]) -> bool {
+        (0..3).all(|c| x[c] >= self.min[c] && x[c] <= self.max[c])
+    }
+}
+
+/// `[cloud.domain]` as written.
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DomainSection {
+    /// Low corner.
+    pub min: Spanned<[f64; 3]>,
+    /// High corner.
+    pub max: Spanned<[f64; 3]>,
+    /// Faces with an escaped-mass output of their own.
+    #[serde(default)]
+    pub faces: Vec<Spanned<String>>,
+    /// The wall law of faces that are not outlets, by face name.
+    pub walls: Option<std::collections::BTreeMap<Spanned<String>, Spanned<String>>>,
+    /// The reflecting walls' normal restitution (default 1: elastic).
+    pub restitution: Option<Spanned<f64>>,
+    /// The reflecting walls' tangential friction (default 0: none).
+    pub friction: Option<Spanned<f64>>,
+}
+
+/// Reads `[cloud.domain]`, checking the parcels' start positions with `inside`.
+pub(super) fn domain(
+    source: &Source,
+    raw: Option<Spanned<DomainSection>>,
+    inside: impl Fn(&CloudDomain, Range<usize>) -> Result<(), SceneError>,
+) -> Result<Option<CloudDomain>, SceneError> {
+    Ok(match raw {
+        None => None,
+        Some(d) => {
+            let span = d.span();
+            let d = d.into_inner();
+            let (min, max) = (*d.min.get_ref(), *d.max.get_ref());
+            if !(0..3).all(|c| min[c].is_finite() && max[c].is_finite() && min[c] < max[c]) {
+                return Err(source.error(
+                    Some(span),
+                    "cloud.domain",
+                    "cloud.domain needs finite min < max in every component",
+                ));
+            }
+            let mut faces = Vec::new();
+            for f in &d.faces {
+                let Some(face) = Face::ALL.into_iter().find(|face| face.name() == f.get_ref()) else {
+                    let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
+                    return Err(source.error(
+                        Some(f.span()),
+                        "cloud.domain.faces",
+                        format!("unknown face \"{}\" (one of: {})", f.get_ref(), known.join(", ")),
+                    ));
+                };
+                if faces.contains(&face) {
+                    return Err(source.error(
+                        Some(f.span()),
+                        "cloud.domain.faces",
+                        format!("lists the face \"{}\" twice", f.get_ref()),
+                    ));
+                }
+                faces.push(face);
+            }
+            let mut walls = [WallLaw::Pass; 6];
+            for (name, law) in d.walls.iter().flatten() {
+                let key = format!("cloud.domain.walls.{}", name.get_ref());
+                let Some(face) = Face::ALL.into_iter().find(|face| face.name() == name.get_ref()) else {
+                    let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
+                    return Err(source.error(
+                        Some(name.span()),
+                        &key,
+                        format!("unknown face \"{}\" (one of: {})", name.get_ref(), known.join(", ")),
+                    ));
+                };
+                let Some(&w) = WallLaw::ALL.iter().find(|w| w.name() == law.get_ref()) else {
+                    let known: Vec<&str> = WallLaw::ALL.iter().map(|w| w.name()).collect();
+                    return Err(source.error(
+                        Some(law.span()),
+                        &key,
+                        format!("unknown wall law \"{}\" (one of: {})", law.get_ref(), known.join(", ")),
+                    ));
+                };
+                if faces.contains(&face) {
+                    return Err(source.error(
+                        Some(name.span()),
+                        &key,
+                        format!("the {} face is an outlet (cloud.domain.faces): it has no wall law", face.name()),
+                    ));
+                }
+                walls[face.index()] = w;
+            }
+            let reflection = if walls.contains(&WallLaw::Reflect) {
+                Some((Located::new(d.restitution, 1.0), Located::new(d.friction, 0.0)))
+            } else if let Some(given) = d.restitution.as_ref().or(d.friction.as_ref()) {
+                return Err(source.error(
+                    Some(given.span()),
+                    "cloud.domain",
+                    "restitution and friction are the reflecting walls': add a \"reflect\" wall to cloud.domain.walls",
+                ));
+            } else {
+                None
+            };
+            let domain = CloudDomain { min, max, faces, walls, reflection };
+            inside(&domain, span)?;
+            Some(domain)
+        }
+    })
+}
