@@ -50,6 +50,16 @@ impl Face {
     pub const fn of(axis: usize, high: bool) -> Face {
         Face::ALL[2 * axis + high as usize]
     }
+
+    /// The axis the face is normal to (0 = x); the inverse of [`Face::of`] with [`Face::is_high`].
+    pub const fn axis(self) -> usize {
+        self.index() / 2
+    }
+
+    /// Whether the face is on the axis's high side (x, y or z = max).
+    pub const fn is_high(self) -> bool {
+        self.index() % 2 == 1
+    }
 }
 
 /// What a face that is not an outlet does with a parcel that reaches it.
@@ -100,6 +110,17 @@ impl CloudDomain {
     /// The faces whose wall law is [`WallLaw::Deposit`], in [`Face::ALL`] order.
     pub fn deposit_walls(&self) -> impl Iterator<Item = Face> + '_ {
         Face::ALL.into_iter().filter(|f| self.walls[f.index()] == WallLaw::Deposit)
+    }
+
+    /// The coordinate of `face`'s plane along its axis \[m\].
+    pub fn wall(&self, face: Face) -> f64 {
+        if face.is_high() { self.max[face.axis()] } else { self.min[face.axis()] }
+    }
+
+    /// Signed distance of `x` beyond `face` \[m\] (> 0 outside it).
+    pub fn beyond(&self, face: Face, x: &[f64; 3]) -> f64 {
+        let c = face.axis();
+        if face.is_high() { x[c] - self.max[c] } else { self.min[c] - x[c] }
     }
 
     /// Whether `x` is inside (boundary included).

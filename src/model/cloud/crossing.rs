@@ -39,11 +39,10 @@ pub(super) struct Crossing {
 /// faces it is beyond, the one it is furthest beyond.
 fn beyond(domain: &CloudDomain, position: &[f64; 3]) -> Option<(Face, f64)> {
     let mut worst: Option<(Face, f64)> = None;
-    for (c, &x) in position.iter().enumerate() {
-        for (excess, face) in [(domain.min[c] - x, Face::of(c, false)), (x - domain.max[c], Face::of(c, true))] {
-            if excess > 0.0 && worst.is_none_or(|(_, w)| excess > w) {
-                worst = Some((face, excess));
-            }
+    for face in Face::ALL {
+        let excess = domain.beyond(face, position);
+        if excess > 0.0 && worst.is_none_or(|(_, w)| excess > w) {
+            worst = Some((face, excess));
         }
     }
     worst
@@ -51,8 +50,8 @@ fn beyond(domain: &CloudDomain, position: &[f64; 3]) -> Option<(Face, f64)> {
 
 /// How fast the distance beyond `face` grows for `m` \[m/s\].
 fn rate_beyond(face: Face, m: &Motion) -> f64 {
-    let c = face.index() / 2;
-    if face.index() % 2 == 1 { m.velocity[c] } else { -m.velocity[c] }
+    let v = m.velocity[face.axis()];
+    if face.is_high() { v } else { -v }
 }
 
 /// The root in (0, 1) of the cubic Hermite interpolant with values `g0` ≤ 0 and `g1` > 0 and
@@ -72,12 +71,6 @@ fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> Option<f64> {
         if p(m) > 0.0 { b = m } else { a = m }
     }
     Some(0.5 * (a + b))
-}
-
-/// Signed distance of `position` beyond `face` (> 0 outside it).
-fn distance_beyond(domain: &CloudDomain, face: Face, position: &[f64; 3]) -> f64 {
-    let c = face.index() / 2;
-    if face.index() % 2 == 1 { position[c] - domain.max[c] } else { domain.min[c] - position[c] }
 }
 
 /// The crossing of the parcel that began the step of `h` at `start` (inside `domain`) and ended
@@ -103,7 +96,7 @@ pub(super) fn locate(
     let (mut face, _) = beyond(domain, &end.position)?;
     let (mut lo, mut hi) = (0.0, h);
     let (mut lo_motion, mut hi_motion) = (*start, *end);
-    let side = |face: Face, m: &Motion| (distance_beyond(domain, face, &m.position), rate_beyond(face, m));
+    let side = |face: Face, m: &Motion| (domain.beyond(face, &m.position), rate_beyond(face, m));
     let (mut g_lo, mut r_lo) = side(face, start);
     let (mut g_hi, mut r_hi) = side(face, end);
     // The next trial planned just across the root from the last (see below), and the bracket's
@@ -114,9 +107,8 @@ pub(super) fn locate(
         let width = hi - lo;
         // Narrow enough: a fraction of the step, or the time the parcel takes to move a few units
         // of the last place of the face's coordinate, where the distance cannot resolve more.
-        let c = face.index() / 2;
-        let wall = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
-        let resolution = 4.0 * f64::EPSILON * wall.abs() / r_hi.abs().max(r_lo.abs()).max(f64::MIN_POSITIVE);
+        let resolution =
+            4.0 * f64::EPSILON * domain.wall(face).abs() / r_hi.abs().max(r_lo.abs()).max(f64::MIN_POSITIVE);
         if width <= (RELATIVE_WIDTH * h).max(resolution) {
             break;
         }

@@ -197,8 +197,7 @@ impl Cloud {
                     (time, face, *end)
                 }
             };
-            let c = face.index() / 2;
-            let wall = if face.index() % 2 == 1 { domain.max[c] } else { domain.min[c] };
+            let (c, wall) = (face.axis(), domain.wall(face));
             match domain.walls[face.index()] {
                 WallLaw::Pass => {
                     // It stays where and as it left.
@@ -210,7 +209,7 @@ impl Cloud {
                     at.position[c] = wall;
                     at.velocity = [0.0; 3];
                     *end = at;
-                    self.escaped.deposited[face.index()] += self.parcel_size * self.particle(s).mass();
+                    self.escaped.deposited[face.index()] += self.real_mass(s);
                     return false;
                 }
                 WallLaw::Reflect => {
@@ -248,10 +247,15 @@ impl Cloud {
         unreachable!("every bounce returns or goes on")
     }
 
+    /// The mass of the real particles the parcel in slot `s` stands for \[kg\].
+    fn real_mass(&self, s: usize) -> f64 {
+        self.parcel_size * self.particle(s).mass()
+    }
+
     /// Counts the parcel in slot `s`, which left through `face` after `residence` seconds of
     /// the run.
     fn record_escape(&mut self, s: usize, face: Face, residence: f64) {
-        let mass = self.parcel_size * self.particle(s).mass();
+        let mass = self.real_mass(s);
         let e = &mut self.escaped;
         e.count += 1;
         e.mass += mass;
