@@ -5,51 +5,11 @@ use std::sync::Arc;
 
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::model::layout::Layout;
-use particle_drag_fmu::model::{Body, Instance, LogCategory, LogSink, Status};
+use particle_drag_fmu::model::{Body, Instance};
 use particle_drag_fmu::scene::Scene;
 
-struct Quiet;
-impl LogSink for Quiet {
-    fn log(&self, _: Status, _: LogCategory, _: &str) {}
-}
-
-/// An initialized instance of the scene `text`.
-fn instance(text: &str) -> Instance {
-    let layout = Arc::new(Layout::build(&Scene::parse("test.toml", text).unwrap()).unwrap());
-    let guid = Description::of(&layout).guid;
-    let mut i = Instance::new(layout, guid, false, Box::new(Quiet));
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode().unwrap();
-    i
-}
-
-fn vr(i: &Instance, name: &str) -> u32 {
-    i.layout().find(name).unwrap_or_else(|| panic!("no variable {name}"))
-}
-
-fn get(i: &mut Instance, name: &str) -> f64 {
-    let vr = vr(i, name);
-    let mut out = [0.0];
-    i.get_real(&[vr], &mut out).unwrap();
-    out[0]
-}
-
-fn set(i: &mut Instance, name: &str, value: f64) {
-    let vr = vr(i, name);
-    i.set_real(&[vr], &[value]).unwrap();
-}
-
-fn run(i: &mut Instance, steps: usize, h: f64) {
-    for _ in 0..steps {
-        let t = i.last_successful_time();
-        assert_eq!(i.do_step(t, h).unwrap(), Status::Ok);
-    }
-}
-
-fn vector(i: &mut Instance, stem: &str) -> [f64; 3] {
-    ["x", "y", "z"].map(|c| get(i, &format!("{stem}.{c}")))
-}
+mod direct;
+use direct::{Quiet, get, get_integer, instance, run, set, vector, vr};
 
 const PHYSICS: &str = "[fluid]\nvelocity = [0.1, 0.0, 0.4]\n[effects.gravity]\n[effects.buoyancy]\n\
                        [effects.pressure_gradient]\n[effects.added_mass]\n";
@@ -336,13 +296,6 @@ fn in_a_riser_the_fines_leave_through_the_top_and_the_coarse_through_the_bottom(
     assert!((get(&mut i, "cloud.escaped_mass.bottom") / bottom - 1.0).abs() < 1e-12);
     assert!(top > 0.0 && bottom > 0.0, "the cut lies inside the distribution: {top} up, {bottom} down");
     assert!(get(&mut i, "cloud.mean_residence_time") > 0.0);
-}
-
-fn get_integer(i: &mut Instance, name: &str) -> i32 {
-    let vr = vr(i, name);
-    let mut out = [0];
-    i.get_integer(&[vr], &mut out).unwrap();
-    out[0]
 }
 
 #[test]

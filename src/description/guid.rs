@@ -11,7 +11,7 @@
 //!   the log categories, and the units in use;
 //! * the scene's fixed physics that no variable shows: the drag law, whether gravity, buoyancy and
 //!   the pressure gradient act (and the key of every effect newer than form 1), and the cloud as the scene fixes it (seed, lists, boxes,
-//!   truncation, domain): values only, never where the scene file wrote them;
+//!   truncation, domain, and a feed's start count and fixed forms): values only, never where the scene file wrote them;
 //! * every non-parcel variable with all its attributes, and each per-parcel template with its
 //!   first value reference, its count and its stride.
 //!
@@ -26,7 +26,9 @@ use super::{CO_SIMULATION_FLAGS, DEFAULT_EXPERIMENT, causality, initial, variabi
 use crate::model::LogCategory;
 use crate::model::layout::{Layout, Variable};
 use crate::physics::EffectKind;
-use crate::scene::{CloudScene, Domain, Face, ScalarSpec, VectorSpec, WallLaw};
+use crate::scene::{
+    CloudScene, Domain, Face, InjectionPlace, InjectionVelocity, ParcelRate, ScalarSpec, VectorSpec, WallLaw,
+};
 use crate::solver::MethodKind;
 
 /// The version of the canonical form. Bump it whenever the bytes written for a layout change.
@@ -187,14 +189,47 @@ impl Canonical {
                 .filter(|f| d.walls[f.index()] != WallLaw::Pass)
                 .map(|f| format!("{}={}", f.name(), d.walls[f.index()].name()))
                 .collect();
-            h.u64((d.faces.len() + walls.len()) as u64);
+            // Size classes are one more entry of that list, their edges' bits in hex.
+            let mut entries = walls;
+            if !d.size_classes.is_empty() {
+                let bits: Vec<String> = d.size_classes.iter().map(|e| format!("{:016x}", e.to_bits())).collect();
+                entries.push(format!("size_classes={}", bits.join(",")));
+            }
+            h.u64((d.faces.len() + entries.len()) as u64);
             for f in &d.faces {
                 h.text(f.name());
             }
-            for w in &walls {
+            for w in &entries {
                 h.text(w);
             }
         });
+        // A cloud without a feed writes what form 1 always wrote; a fed one adds, after a
+        // marker, its start count and what the injection fixes (the rest are variables).
+        if let Some(injection) = &cloud.injection {
+            self.text("fed");
+            self.u64(cloud.initial as u64);
+            self.u64(injection.seed);
+            self.flag(matches!(injection.rate, ParcelRate::Mass(_)));
+            match &injection.place {
+                InjectionPlace::Vector(spec) => {
+                    self.u64(0);
+                    self.vector_spec(spec);
+                }
+                InjectionPlace::Face(face) => {
+                    self.u64(1);
+                    self.text(face.name());
+                }
+            }
+            match &injection.velocity {
+                InjectionVelocity::Vector(spec) => {
+                    self.u64(0);
+                    self.vector_spec(spec);
+                }
+                InjectionVelocity::FluidRelative(_) => self.u64(1),
+            }
+            self.scalar_spec(&injection.radius);
+            self.scalar_spec(&injection.density);
+        }
     }
 }
 

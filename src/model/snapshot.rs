@@ -18,7 +18,7 @@ use sha2::{Digest, Sha256};
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 6; // 6: the cloud's escaped mass of the last step, per face
+pub const FORMAT_VERSION: u16 = 7; // 7: the cloud's weights, entry times and feed
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they

@@ -95,12 +95,14 @@ pub enum Unit {
     Kilogram,
     /// kg/s
     KilogramPerSecond,
+    /// 1/s
+    PerSecond,
 }
 
 impl Unit {
     /// Every unit, in the order of `<UnitDefinitions>`.
     /// (The cloud's units come last, so that a one-particle scene's description keeps its order.)
-    pub const ALL: [Unit; 10] = [
+    pub const ALL: [Unit; 11] = [
         Unit::Second,
         Unit::Metre,
         Unit::MetrePerSecond,
@@ -111,6 +113,7 @@ impl Unit {
         Unit::One,
         Unit::Kilogram,
         Unit::KilogramPerSecond,
+        Unit::PerSecond,
     ];
 
     /// The unit whose symbol is `symbol`.
@@ -131,6 +134,7 @@ impl Unit {
             Unit::One => "1",
             Unit::Kilogram => "kg",
             Unit::KilogramPerSecond => "kg/s",
+            Unit::PerSecond => "1/s",
         }
     }
 
@@ -147,6 +151,7 @@ impl Unit {
             Unit::One => &[],
             Unit::Kilogram => &[("kg", 1)],
             Unit::KilogramPerSecond => &[("kg", 1), ("s", -1)],
+            Unit::PerSecond => &[("s", -1)],
         }
     }
 }

@@ -104,9 +104,27 @@ pub struct CloudDomain {
     pub walls: [WallLaw; 6],
     /// The start values of `wall.restitution` and `wall.friction` (with a wall that reflects).
     pub reflection: Option<(Located<f64>, Located<f64>)>,
+    /// The edges of the outflow's size classes, particle diameters in increasing order \[m\]
+    /// (empty: none). K edges make K + 1 classes, the first below the first edge.
+    pub size_classes: Vec<f64>,
 }
 
+/// The most edges `size_classes` may list.
+pub const MAX_SIZE_EDGES: usize = 64;
+
 impl CloudDomain {
+    /// The size class (from 0) of a particle of `radius` \[m\]: the number of edges at or below
+    /// its diameter.
+    pub fn size_class(&self, radius: f64) -> usize {
+        let d = 2.0 * radius;
+        self.size_classes.partition_point(|&edge| edge <= d)
+    }
+
+    /// The number of size classes (0 without edges).
+    pub fn class_count(&self) -> usize {
+        if self.size_classes.is_empty() { 0 } else { self.size_classes.len() + 1 }
+    }
+
     /// The faces whose wall law is [`WallLaw::Deposit`], in [`Face::ALL`] order.
     pub fn deposit_walls(&self) -> impl Iterator<Item = Face> + '_ {
         Face::ALL.into_iter().filter(|f| self.walls[f.index()] == WallLaw::Deposit)
@@ -146,6 +164,8 @@ pub struct DomainSection {
     pub restitution: Option<Spanned<f64>>,
     /// The reflecting walls' tangential friction (default 0: none).
     pub friction: Option<Spanned<f64>>,
+    /// The outflow's size classes: diameter edges \[m\], increasing.
+    pub size_classes: Option<Spanned<Vec<f64>>>,
 }
 
 /// Reads `[cloud.domain]`, checking the parcels' start positions with `inside`.
@@ -225,7 +245,38 @@ pub(super) fn domain(
             } else {
                 None
             };
-            let domain = CloudDomain { min, max, faces, walls, reflection };
+            let size_classes = match d.size_classes {
+                None => Vec::new(),
+                Some(edges) => {
+                    let span = edges.span();
+                    let edges = edges.into_inner();
+                    let key = "cloud.domain.size_classes";
+                    if edges.is_empty() || edges.len() > MAX_SIZE_EDGES {
+                        return Err(source.error(
+                            Some(span),
+                            key,
+                            format!("{key} lists 1 to {MAX_SIZE_EDGES} diameters [m], not {}", edges.len()),
+                        ));
+                    }
+                    let increasing = edges.windows(2).all(|w| w[0] < w[1]);
+                    if !(edges.iter().all(|e| e.is_finite() && *e > 0.0) && increasing) {
+                        return Err(source.error(
+                            Some(span),
+                            key,
+                            format!("{key} must be finite diameters > 0 [m] in increasing order"),
+                        ));
+                    }
+                    if faces.is_empty() {
+                        return Err(source.error(
+                            Some(span),
+                            key,
+                            format!("{key} sorts the outflow of cloud.domain.faces: list an outlet there"),
+                        ));
+                    }
+                    edges
+                }
+            };
+            let domain = CloudDomain { min, max, faces, walls, reflection, size_classes };
             inside(&domain, span)?;
             Some(domain)
         }

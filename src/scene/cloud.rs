@@ -13,6 +13,7 @@ use toml::Spanned;
 
 use super::boundary::{CloudDomain, DomainSection};
 use super::error::Source;
+use super::injection::{InjectionScene, InjectionSection};
 use super::sampling::Distribution;
 use super::{Located, SceneError};
 
@@ -98,6 +99,11 @@ pub struct CloudScene {
     pub initial_velocity: VectorSpec,
     /// The bounding box, if any.
     pub domain: Option<CloudDomain>,
+    /// Parcels present at the start time (the first `initial` of `count`; the others are free
+    /// slots for injection).
+    pub initial: usize,
+    /// Parcels fed in while the cloud runs, if any.
+    pub injection: Option<InjectionScene>,
 }
 
 /// `[cloud]` as written.
@@ -122,6 +128,10 @@ pub struct CloudSection {
     pub initial_velocity: Option<Spanned<toml::Value>>,
     /// `[cloud.domain]`.
     pub domain: Option<Spanned<DomainSection>>,
+    /// Parcels present at the start (default `count`; fewer only with an injection).
+    pub initial: Option<Spanned<i64>>,
+    /// `[cloud.injection]`.
+    pub injection: Option<Spanned<InjectionSection>>,
 }
 
 /// Reads the `[cloud]` table.
@@ -150,6 +160,31 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
     let initial_velocity = reader.vector("cloud.initial_velocity", raw.initial_velocity)?;
     let domain =
         super::boundary::domain(source, raw.domain, |domain, span| reader.inside(domain, &initial_position, span))?;
+    let injection = match raw.injection {
+        Some(section) => Some(super::injection::parse(&reader, section, domain.as_ref())?),
+        None => None,
+    };
+    let initial = match raw.initial {
+        None => count,
+        Some(i) => {
+            let value = *i.get_ref();
+            if !(0..=count as i64).contains(&value) {
+                return Err(source.error(
+                    Some(i.span()),
+                    "cloud.initial",
+                    format!("cloud.initial = {value} must be between 0 and cloud.count = {count}"),
+                ));
+            }
+            if injection.is_none() && value < count as i64 {
+                return Err(source.error(
+                    Some(i.span()),
+                    "cloud.initial",
+                    "cloud.initial < cloud.count leaves slots only a [cloud.injection] can fill",
+                ));
+            }
+            value as usize
+        }
+    };
     Ok(CloudScene {
         count,
         parcel_size: Located::new(raw.parcel_size, 1.0),
@@ -161,13 +196,17 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
         initial_position,
         initial_velocity,
         domain,
+        initial,
+        injection,
     })
 }
 
 /// Reads the forms of one quantity, naming `key` in errors.
-struct Reader<'a> {
-    source: &'a Source<'a>,
-    count: usize,
+pub(super) struct Reader<'a> {
+    /// The scene file.
+    pub(super) source: &'a Source<'a>,
+    /// The parcels a list must give a value for.
+    pub(super) count: usize,
 }
 
 fn number(value: &toml::Value) -> Option<f64> {
@@ -185,7 +224,7 @@ fn vector(value: &toml::Value) -> Option<[f64; 3]> {
 }
 
 impl Reader<'_> {
-    fn error(&self, span: &Range<usize>, key: &str, message: impl Into<String>) -> SceneError {
+    pub(super) fn error(&self, span: &Range<usize>, key: &str, message: impl Into<String>) -> SceneError {
         self.source.error(Some(span.clone()), key, message)
     }
 
@@ -219,7 +258,12 @@ impl Reader<'_> {
         Ok(Some((form.as_str(), inner)))
     }
 
-    fn scalar(&self, key: &str, raw: Option<Spanned<toml::Value>>, default: f64) -> Result<ScalarSpec, SceneError> {
+    pub(super) fn scalar(
+        &self,
+        key: &str,
+        raw: Option<Spanned<toml::Value>>,
+        default: f64,
+    ) -> Result<ScalarSpec, SceneError> {
         let Some(raw) = raw else { return Ok(ScalarSpec::Value(Located { value: default, span: None })) };
         let span = raw.span();
         let value = raw.into_inner();
@@ -283,7 +327,7 @@ impl Reader<'_> {
         }
     }
 
-    fn vector(&self, key: &str, raw: Option<Spanned<toml::Value>>) -> Result<VectorSpec, SceneError> {
+    pub(super) fn vector(&self, key: &str, raw: Option<Spanned<toml::Value>>) -> Result<VectorSpec, SceneError> {
         let Some(raw) = raw else { return Ok(VectorSpec::Value(Located { value: [0.0; 3], span: None })) };
         let span = raw.span();
         let value = raw.into_inner();

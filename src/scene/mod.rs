@@ -15,6 +15,7 @@ pub mod cloud;
 mod domain;
 pub mod effects;
 mod error;
+pub mod injection;
 pub mod sampling;
 pub mod schema;
 
@@ -26,6 +27,7 @@ pub use domain::Domain;
 pub use effects::{DeclaredEffect, Effects};
 pub use error::SceneError;
 use error::Source;
+pub use injection::{InjectionPlace, InjectionScene, InjectionVelocity, ParcelRate};
 
 use crate::solver::MethodKind;
 

@@ -99,6 +99,13 @@ impl Problem {
         Self { drag, forcing, fluid_velocity: fluid.velocity, fluid_acceleration }
     }
 
+    /// The same problem seen from local time `s` of the step on: a step that starts there (after
+    /// a bounce, or from a parcel's injection) sees the fluid velocity it has then.
+    #[inline]
+    pub fn later(&self, s: f64) -> Self {
+        Self { fluid_velocity: self.fluid_velocity_at(s), ..*self }
+    }
+
     /// Fluid velocity at local time `s` after the start of the step.
     #[inline]
     pub fn fluid_velocity_at(&self, s: f64) -> Vec3 {

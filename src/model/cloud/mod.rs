@@ -11,20 +11,24 @@
 //! outputs' sums in `sums.rs`.
 //!
 //! A parcel that leaves the scene's domain is moved behind the active ones (a stable partition:
-//! the active ones keep their order) and costs nothing more; what left is counted by face.
+//! the active ones keep their order) and costs nothing more; what left is counted by face. The
+//! slots behind the active ones are free: a scene with an injection fills them again, in
+//! `injection.rs`.
 
 mod crossing;
+mod injection;
 mod step;
 mod sums;
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::{Particle, Vec3};
+use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 use crate::solver::{Integrator, State};
 use step::Scratch;
 
+pub use injection::{Fed, Feed};
 pub use sums::{Aggregates, Coupling};
 
 /// From this many active parcels on, a step and the sums run on the instance's threads.
@@ -48,6 +52,36 @@ pub struct Boundary<'a> {
     pub restitution: f64,
     /// `wall.friction` (0 where no wall reflects).
     pub friction: f64,
+}
+
+/// What a communication step of the cloud is taken under.
+#[derive(Clone, Copy, Debug)]
+pub struct Step<'a> {
+    /// The fluid at the step's start.
+    pub fluid: &'a Fluid,
+    /// The forces acting.
+    pub forces: &'a Forces,
+    /// The fluid's acceleration over the step \[m/s²\].
+    pub a_f: Vec3,
+    /// The method, with no parcel's memory.
+    pub template: Integrator,
+    /// The step \[s\].
+    pub h: f64,
+    /// The domain, if the scene has one.
+    pub boundary: Option<Boundary<'a>>,
+    /// The feed, if the scene has an injection.
+    pub feed: Option<Feed<'a>>,
+    /// (The step's start, the run's start) \[s\].
+    pub times: (f64, f64),
+}
+
+/// The parcel whose integration failed a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failing {
+    /// Parcel `i` (from 0) of the cloud.
+    Parcel(usize),
+    /// Parcel `n` (from 0) of the feed, injected in the step.
+    Injected(u64),
 }
 
 /// What a parcel's motion is between steps.
@@ -135,14 +169,26 @@ pub struct Cloud {
     pub particles: Vec<[f64; 2]>,
     /// Each slot's motion.
     pub motion: Vec<Motion>,
+    /// Each slot's real particles relative to `parcel_size` (1 for the parcels drawn at the
+    /// start; an injected parcel's real mass is its parcel mass).
+    pub weight: Vec<f64>,
+    /// When each slot's parcel entered, after the run's start \[s\] (0 for those drawn at the
+    /// start).
+    pub born: Vec<f64>,
     /// The parcel (from 0) in each slot.
     pub id: Vec<u32>,
     /// The slot of each parcel.
     pub slot: Vec<u32>,
-    /// Slots `0..active` are in the cloud, the others have escaped.
+    /// Slots `0..active` are in the cloud, the others are free (escaped, deposited, or not
+    /// injected yet).
     pub active: usize,
     /// What left the domain.
     pub escaped: Escaped,
+    /// What the feed brought.
+    pub fed: Fed,
+    /// The mass that left during the last step by face and size class, `face·classes + class`
+    /// in [`Face::ALL`] order \[kg\] (empty without size classes).
+    pub outflow_classes: Vec<f64>,
     /// Internal steps of the last communication step, summed over the parcels.
     pub steps: u64,
     /// Where a step computes the new motion (kept between steps so that none allocates).
@@ -166,6 +212,7 @@ pub struct Draw<'a> {
     pub initial_velocity: Option<[f64; 3]>,
 }
 
+/// Parcel `i`'s value of `spec` with the distribution `parameters`, drawn from `(seed, stream)`.
 fn scalar(spec: &ScalarSpec, parameters: [f64; 2], seed: u64, stream: u64, i: usize) -> f64 {
     match spec {
         ScalarSpec::Value(_) => parameters[0],
@@ -240,10 +287,14 @@ impl Cloud {
             parcel_size: draw.parcel_size,
             particles,
             motion,
+            weight: vec![1.0; n],
+            born: vec![0.0; n],
             id: (0..n as u32).collect(),
             slot: (0..n as u32).collect(),
-            active: n,
+            active: scene.initial,
             escaped: Escaped::default(),
+            fed: Fed::default(),
+            outflow_classes: vec![0.0; 6 * scene.domain.as_ref().map_or(0, CloudDomain::class_count)],
             steps: 0,
             scratch: Scratch::default(),
         })
@@ -253,7 +304,10 @@ impl Cloud {
     /// anything.
     pub fn inconsistency(&self, count: usize) -> Option<String> {
         let n = count;
-        if self.particles.len() != n || self.motion.len() != n || self.id.len() != n || self.slot.len() != n {
+        if [self.particles.len(), self.motion.len(), self.weight.len(), self.born.len(), self.id.len(), self.slot.len()]
+            .iter()
+            .any(|&len| len != n)
+        {
             return Some(format!("{} parcels for a scene of {n}", self.particles.len()));
         }
         if self.active > n {
@@ -279,16 +333,24 @@ impl Cloud {
                 && r.is_finite()
                 && r > 0.0
                 && rho.is_finite()
-                && rho > 0.0)
+                && rho > 0.0
+                && self.weight[s].is_finite()
+                && self.weight[s] > 0.0
+                && self.born[s].is_finite()
+                && self.born[s] >= 0.0)
         }) {
             return Some(format!("slot {s} is not finite"));
         }
         let e = &self.escaped;
-        let sums = [e.mass, e.mass_time].into_iter().chain(e.through);
+        let f = &self.fed;
+        let sums = [e.mass, e.mass_time, f.injected_mass, f.refused_mass, f.pending]
+            .into_iter()
+            .chain(e.through)
+            .chain(self.outflow_classes.iter().copied());
         if !(self.parcel_size.is_finite() && self.parcel_size > 0.0)
             || sums.into_iter().any(|x| !(x.is_finite() && x >= 0.0))
         {
-            return Some("non-finite or negative parcel size or escaped mass".into());
+            return Some("non-finite or negative parcel size, escaped or fed mass".into());
         }
         None
     }
@@ -308,6 +370,14 @@ impl Cloud {
     /// active parcels on. The one place that decides it; a smaller cloud never starts a pool.
     pub fn is_parallel(&self) -> bool {
         self.active >= PARALLEL_FROM
+    }
+
+    /// The mass flow out through `face` over the last step in size class `class` (from 0)
+    /// \[kg/s\] (0 before the first).
+    pub fn class_flow(&self, face: Face, class: usize) -> f64 {
+        let classes = self.outflow_classes.len() / 6;
+        let e = &self.escaped;
+        if e.last_step > 0.0 { self.outflow_classes[face.index() * classes + class] / e.last_step } else { 0.0 }
     }
 
     /// The motion of parcel `i` (from 0).

@@ -10,7 +10,7 @@ use crate::scene::{CloudDomain, Face, WallLaw};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
-use super::{Boundary, CHUNK, Cloud, Motion, crossing};
+use super::{Boundary, CHUNK, Cloud, Failing, Motion, Step, crossing, injection};
 
 /// At most this many bounces of one parcel in one step; then it rests on the wall.
 const MAX_BOUNCES: usize = 8;
@@ -33,10 +33,13 @@ pub(super) struct Scratch {
     gone: Vec<bool>,
     /// The lane kernel's working memory, one per chunk (chunks run in parallel).
     lanes: Vec<batch::Buffers>,
-    /// The slots in their new order, and the particles and ids in it (the stable partition).
+    /// The slots in their new order, and the particles (with weight and birth) and ids in it
+    /// (the stable partition).
     order: Vec<usize>,
-    particles: Vec<[f64; 2]>,
+    particles: Vec<([f64; 2], f64, f64)>,
     ids: Vec<u32>,
+    /// The parcels the step injects, integrated to its end.
+    newcomers: Vec<injection::Newcomer>,
 }
 
 impl Clone for Scratch {
@@ -52,24 +55,15 @@ impl PartialEq for Scratch {
 }
 
 impl Cloud {
-    /// Advances every active parcel by `h` under `fluid` (whose velocity changes at `a_f`) and
-    /// `forces`, each with its own copy of `template` and its own memory; then removes what left
-    /// `domain`, the step having begun at `t` of a run that began at `start`. The chunks run on
-    /// `pool` if there is one (the caller asks for one where [`Cloud::is_parallel`]).
+    /// Advances every active parcel by `step.h` under the step's fluid and forces, each with its
+    /// own copy of the template and its own memory; then removes what left the domain, and puts
+    /// what the feed brings during the step into free slots. The chunks run on `pool` if there
+    /// is one (the caller asks for one where [`Cloud::is_parallel`]).
     ///
-    /// On an error (the first failing parcel's, by slot) nothing changes.
-    #[allow(clippy::too_many_arguments)]
-    pub fn advance(
-        &mut self,
-        fluid: &Fluid,
-        forces: &Forces,
-        a_f: Vec3,
-        template: Integrator,
-        h: f64,
-        boundary: Option<Boundary>,
-        times: (f64, f64),
-        pool: Option<&ThreadPool>,
-    ) -> Result<(), (usize, SolveError)> {
+    /// On an error (the first failing parcel's, by slot, or the first failing newcomer's)
+    /// nothing changes.
+    pub fn advance(&mut self, step: &Step, pool: Option<&ThreadPool>) -> Result<(), (Failing, SolveError)> {
+        let Step { fluid, forces, a_f, template, h, boundary, feed, times } = *step;
         let active = self.active;
         // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
         // chunk reads the old motion and writes the new (one pass over memory each way), and a
@@ -86,7 +80,7 @@ impl Cloud {
         };
         type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut batch::Buffers));
         let frozen = Frozen { fluid, forces, a_f, h };
-        let step = |(k, (((new, old), particles), buffers)): Chunk| {
+        let chunk_step = |(k, (((new, old), particles), buffers)): Chunk| {
             let offset = k * CHUNK;
             match vector_step {
                 Some(step) => lanes_chunk(old, new, particles, &frozen, step, buffers),
@@ -108,89 +102,169 @@ impl Cloud {
                     .zip(particles.par_chunks(CHUNK))
                     .zip(lanes.par_iter_mut())
                     .enumerate()
-                    .map(step)
+                    .map(chunk_step)
                     .collect_into_vec(results)
             }),
             _ => {
                 results.clear();
                 let chunks = new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK));
-                results.extend(chunks.zip(lanes.iter_mut()).enumerate().map(step));
+                results.extend(chunks.zip(lanes.iter_mut()).enumerate().map(chunk_step));
             }
         }
         let failed = scratch.results.iter().find_map(|r| r.as_ref().err().cloned());
         if let Some((s, e)) = failed {
             self.scratch = scratch;
-            return Err((self.id[s] as usize, e));
+            return Err((Failing::Parcel(self.id[s] as usize), e));
         }
-        self.steps = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
-        self.escaped.last_through = [0.0; 6];
-        self.escaped.last_step = h;
+        let mut steps: u64 = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
         let gone = &mut scratch.gone;
         gone.clear();
         if let Some(boundary) = boundary {
             gone.extend(scratch.next[..active].iter().map(|m| !boundary.domain.contains(m.position)));
+        }
+        // The newcomers, integrated before anything is kept: at most as many as there can be free
+        // slots once the parcels outside have left.
+        let schedule = feed.map(|f| (f, injection::Schedule::of(&f, &self.fed, h)));
+        scratch.newcomers.clear();
+        if let Some((feed, schedule)) = &schedule {
+            let free = (self.motion.len() - active + gone.iter().filter(|g| **g).count()) as u64;
+            for j in 0..schedule.count.min(free) {
+                let time = schedule.time(j);
+                let number = self.fed.fed + j;
+                let domain = boundary.map(|b| b.domain);
+                let (start, particle, weight) = feed.draw(number, time, fluid, a_f, domain, self.parcel_size);
+                let integrated = injection::integrate(&start, &frozen.problem(&particle), template, time, h);
+                match integrated {
+                    Ok((end, accepted)) => {
+                        steps += accepted;
+                        scratch.newcomers.push(injection::Newcomer { time, particle, weight, start, end });
+                    }
+                    Err(e) => {
+                        self.scratch = scratch;
+                        return Err((Failing::Injected(number), e));
+                    }
+                }
+            }
+        }
+        // Nothing fails from here on.
+        self.steps = steps;
+        self.escaped.last_through = [0.0; 6];
+        self.outflow_classes.fill(0.0);
+        self.escaped.last_step = h;
+        if let Some(boundary) = boundary {
             let next = &mut scratch.next;
             for s in 0..active {
                 if !gone[s] {
                     continue;
                 }
                 let problem = frozen.problem(&self.particles[s]);
-                gone[s] = !self.meet_walls(s, &mut next[s], &problem, template, h, boundary, times);
+                let start = self.motion[s];
+                gone[s] = !self.meet_walls(s, start, &mut next[s], problem, template, (0.0, h), boundary, times);
             }
         }
-        let next = &scratch.next;
-        if !gone.iter().any(|g| *g) {
-            if active == self.motion.len() {
-                std::mem::swap(&mut self.motion, &mut scratch.next);
-            } else {
-                // The escaped parcels' motion, behind the active ones, stays where it is.
-                self.motion[..active].copy_from_slice(&next[..active]);
-            }
-            self.scratch = scratch;
-            return Ok(());
+        self.keep(&mut scratch);
+        if let Some((_, schedule)) = schedule {
+            self.welcome(&schedule, &scratch.newcomers, &frozen, template, boundary, times);
         }
-        // The stable partition: the parcels still in the cloud keep their order, those that just
-        // left follow, then those that left before.
-        let (order, particles, ids) = (&mut scratch.order, &mut scratch.particles, &mut scratch.ids);
-        order.clear();
-        order.extend((0..active).filter(|&s| !gone[s]).chain((0..active).filter(|&s| gone[s])));
-        particles.clear();
-        particles.extend(order.iter().map(|&s| self.particles[s]));
-        ids.clear();
-        ids.extend(order.iter().map(|&s| self.id[s]));
-        for (k, &s) in order.iter().enumerate() {
-            self.motion[k] = next[s];
-            self.particles[k] = particles[k];
-            self.id[k] = ids[k];
-            self.slot[ids[k] as usize] = k as u32;
-        }
-        self.active = gone.iter().filter(|g| !**g).count();
         self.scratch = scratch;
         Ok(())
     }
 
-    /// What the walls do with the parcel in slot `s`, which ended the step of `h` at `end`
-    /// outside the domain: located where it reaches a face, it leaves (through an outlet or a
-    /// `pass` face), stops on a `deposit` wall, or bounces off a `reflect` wall and goes on to the
-    /// step's end, bouncing again where it must. `end` becomes its motion at the step's end, or
-    /// where it left; returns whether it is still in the cloud.
+    /// Keeps the step's new motion: the parcels still in the cloud keep their order (a stable
+    /// partition), those that just left follow, then the slots that were free before.
+    fn keep(&mut self, scratch: &mut Scratch) {
+        let active = self.active;
+        let (gone, next) = (&scratch.gone, &scratch.next);
+        if !gone.iter().any(|g| *g) {
+            if active == self.motion.len() {
+                std::mem::swap(&mut self.motion, &mut scratch.next);
+            } else {
+                // The free slots' motion, behind the active ones, stays where it is.
+                self.motion[..active].copy_from_slice(&next[..active]);
+            }
+            return;
+        }
+        let (order, particles, ids) = (&mut scratch.order, &mut scratch.particles, &mut scratch.ids);
+        order.clear();
+        order.extend((0..active).filter(|&s| !gone[s]).chain((0..active).filter(|&s| gone[s])));
+        particles.clear();
+        particles.extend(order.iter().map(|&s| (self.particles[s], self.weight[s], self.born[s])));
+        ids.clear();
+        ids.extend(order.iter().map(|&s| self.id[s]));
+        for (k, &s) in order.iter().enumerate() {
+            self.motion[k] = next[s];
+            (self.particles[k], self.weight[k], self.born[k]) = particles[k];
+            self.id[k] = ids[k];
+            self.slot[ids[k] as usize] = k as u32;
+        }
+        self.active = gone.iter().filter(|g| !**g).count();
+    }
+
+    /// Puts the step's newcomers into the free slots in the order they were fed, each meeting
+    /// the walls on the rest of its step; counts what did not fit as refused.
+    fn welcome(
+        &mut self,
+        schedule: &injection::Schedule,
+        newcomers: &[injection::Newcomer],
+        frozen: &Frozen,
+        template: Integrator,
+        boundary: Option<Boundary>,
+        (t, start): (f64, f64),
+    ) {
+        let capacity = self.motion.len();
+        let mut refused = schedule.count;
+        for n in newcomers {
+            if self.active == capacity {
+                break;
+            }
+            refused -= 1;
+            let s = self.active;
+            self.particles[s] = n.particle;
+            self.weight[s] = n.weight;
+            self.born[s] = t + n.time - start;
+            self.motion[s] = n.start;
+            self.fed.injected_mass += self.real_mass(s);
+            let mut end = n.end;
+            let inside = match boundary {
+                Some(b) if !b.domain.contains(end.position) => {
+                    let problem = frozen.problem(&n.particle).later(n.time);
+                    self.meet_walls(s, n.start, &mut end, problem, template, (n.time, frozen.h), b, (t, start))
+                }
+                _ => true,
+            };
+            self.motion[s] = end;
+            if inside {
+                self.active += 1;
+            }
+        }
+        self.fed.refused_mass += refused as f64 * schedule.parcel_mass;
+        self.fed.refused_last = refused;
+        self.fed.fed += schedule.count;
+        self.fed.pending = schedule.pending_after();
+    }
+
+    /// What the walls do with the parcel in slot `s`, which was at `start` at time `begin` of
+    /// the step (`span` = (begin, h)) and ended it at `end`, outside the domain: located where it
+    /// reaches a face, it leaves (through an outlet or a `pass` face), stops on a `deposit` wall,
+    /// or bounces off a `reflect` wall and goes on to the step's end, bouncing again where it
+    /// must. `problem` is the parcel's, seen from `begin`. `end` becomes its motion at the step's
+    /// end, or where it left; returns whether it is still in the cloud.
     #[allow(clippy::too_many_arguments)]
     fn meet_walls(
         &mut self,
         s: usize,
+        mut start: Motion,
         end: &mut Motion,
-        problem: &Problem,
+        mut problem: Problem,
         template: Integrator,
-        h: f64,
+        (mut begin, h): (f64, f64),
         boundary: Boundary,
         times: (f64, f64),
     ) -> bool {
         let domain = boundary.domain;
-        let mut start = self.motion[s];
-        let mut begin = 0.0;
         for bounce in 0.. {
             let rest = h - begin;
-            let (time, face, mut at) = match crossing::locate(&start, end, problem, template, rest, domain) {
+            let (time, face, mut at) = match crossing::locate(&start, end, &problem, template, rest, domain) {
                 Some(c) => (c.time, c.face, c.motion),
                 None => {
                     let (time, face) = straight_crossing(&start, end, domain, rest);
@@ -202,7 +276,7 @@ impl Cloud {
                 WallLaw::Pass => {
                     // It stays where and as it left.
                     *end = at;
-                    self.record_escape(s, face, t_of(times, begin + time));
+                    self.record_escape(s, face, t_of(times, begin + time) - self.born[s], domain);
                     return false;
                 }
                 WallLaw::Deposit => {
@@ -220,6 +294,8 @@ impl Cloud {
                     // Velocity Verlet's carried acceleration belongs to the velocity before the bounce.
                     at.carried = [f64::NAN; 3];
                     begin += time;
+                    // From the bounce on, the parcel sees the fluid velocity of that time.
+                    problem = problem.later(time);
                     let rest = h - begin;
                     if bounce >= MAX_BOUNCES || rest <= RESTING * h {
                         // Bouncing ever lower against the wall (each bounce a shorter flight): it
@@ -229,7 +305,7 @@ impl Cloud {
                         return true;
                     }
                     let mut integrator = at.integrator(template);
-                    let Ok((state, _)) = integrator.advance(problem, &at.state(), rest) else {
+                    let Ok((state, _)) = integrator.advance(&problem, &at.state(), rest) else {
                         at.velocity[c] = 0.0;
                         *end = at;
                         return true;
@@ -249,13 +325,17 @@ impl Cloud {
 
     /// The mass of the real particles the parcel in slot `s` stands for \[kg\].
     fn real_mass(&self, s: usize) -> f64 {
-        self.parcel_size * self.particle(s).mass()
+        self.parcel_size * self.weight[s] * self.particle(s).mass()
     }
 
-    /// Counts the parcel in slot `s`, which left through `face` after `residence` seconds of
-    /// the run.
-    fn record_escape(&mut self, s: usize, face: Face, residence: f64) {
+    /// Counts the parcel in slot `s`, which left `domain` through `face` after `residence`
+    /// seconds in it.
+    fn record_escape(&mut self, s: usize, face: Face, residence: f64, domain: &CloudDomain) {
         let mass = self.real_mass(s);
+        let classes = domain.class_count();
+        if classes > 0 {
+            self.outflow_classes[face.index() * classes + domain.size_class(self.particles[s][0])] += mass;
+        }
         let e = &mut self.escaped;
         e.count += 1;
         e.mass += mass;

@@ -24,7 +24,7 @@ pub struct Aggregates {
     pub max_reynolds: f64,
     /// The force on the fluid \[N\].
     pub force_on_fluid: [f64; 3],
-    /// Σ parcel_size·k·(1 + α) \[kg/s\].
+    /// Σ parcel_size·weight·k·(1 + α) \[kg/s\].
     pub force_coefficient: f64,
 }
 
@@ -78,29 +78,37 @@ impl Cloud {
     /// if there is one (the caller asks for one where [`Cloud::is_parallel`]).
     pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3, pool: Option<&ThreadPool>) -> Aggregates {
         let active = self.active;
-        let sums = |(motion, particles): (&[Motion], &[[f64; 2]])| {
+        // Each parcel's terms times its weight: 1 for the parcels drawn at the start, so that
+        // their sums keep their bits (x·1 = x).
+        type Chunk<'c> = ((&'c [Motion], &'c [[f64; 2]]), &'c [f64]);
+        let sums = |((motion, particles), weights): Chunk| {
             let mut s = Sums::default();
-            for (m, p) in motion.iter().zip(particles) {
+            for ((m, p), &w) in motion.iter().zip(particles).zip(weights) {
                 let particle = Particle { radius: p[0], density: p[1] };
                 let v = Vec3::from(m.velocity);
                 let c = Coupling::of(&particle, v, fluid, forces, a_f);
-                let mass = particle.mass();
+                let mass = w * particle.mass();
                 s.mass += mass;
                 s.moment += mass * Vec3::from(m.position);
                 s.momentum += mass * v;
                 s.rate += mass * c.acceleration;
                 s.max_reynolds = s.max_reynolds.max(c.reynolds);
-                s.coupled += c.coupled;
-                s.coefficient += c.coefficient;
+                s.coupled += w * c.coupled;
+                s.coefficient += w * c.coefficient;
             }
             s
         };
-        let (motion, particles) = (&self.motion[..active], &self.particles[..active]);
+        let (motion, particles, weights) = (&self.motion[..active], &self.particles[..active], &self.weight[..active]);
         let partial: Vec<Sums> = match pool {
-            Some(pool) => {
-                pool.install(|| motion.par_chunks(CHUNK).zip(particles.par_chunks(CHUNK)).map(sums).collect())
-            }
-            _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).map(sums).collect(),
+            Some(pool) => pool.install(|| {
+                motion
+                    .par_chunks(CHUNK)
+                    .zip(particles.par_chunks(CHUNK))
+                    .zip(weights.par_chunks(CHUNK))
+                    .map(sums)
+                    .collect()
+            }),
+            _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).zip(weights.chunks(CHUNK)).map(sums).collect(),
         };
         // Combined in chunk order, whatever thread computed each chunk.
         let mut total = Sums::default();

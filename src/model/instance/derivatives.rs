@@ -182,6 +182,10 @@ impl Instance {
             | Computed::EscapedThrough(_)
             | Computed::OutletMassFlow(_)
             | Computed::Deposited(_)
+            | Computed::OutletClassFlow(_)
+            | Computed::InletInjectedMass
+            | Computed::InletRefusedMass
+            | Computed::InletPendingMass
             | Computed::CloudMeanResidenceTime => 0.0,
             Computed::CloudMaxReynolds | Computed::CloudForceOnFluid | Computed::CloudForceCoefficient => {
                 return Err(NoRate::NotProvided);

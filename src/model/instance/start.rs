@@ -1,6 +1,6 @@
 //! Where a run starts: the start values, and the particle or the cloud they put in place.
 
-use crate::decimal::Decimal;
+use crate::decimal::{Decimal, Decimals};
 use crate::solver::State;
 
 use super::super::body::Body;
@@ -56,33 +56,36 @@ impl Instance {
         Ok(())
     }
 
+    /// The parameters of a scalar parcel property whose quantities are `[one value, median,
+    /// spread, min, max]`: one value (and 0), the median and spread, or the bounds.
+    pub(super) fn scalar_parameters(&self, quantities: [Quantity; 5]) -> Option<[f64; 2]> {
+        let [one, median, spread, min, max] = quantities;
+        let get = |q| self.quantity(q, 0);
+        get(one)
+            .map(|v| [v, 0.0])
+            .or_else(|| Some([get(median)?, get(spread)?]))
+            .or_else(|| Some([get(min)?, get(max)?]))
+    }
+
     /// The cloud the parameters describe now, at its start.
     fn draw_cloud(&self) -> CallResult<Cloud> {
         let scene = self.layout.cloud.as_ref().expect("a cloud scene");
-        let pair = |one: Quantity, median: Quantity, spread: Quantity, min: Quantity, max: Quantity| {
-            let get = |q| self.quantity(q, 0);
-            get(one)
-                .map(|v| [v, 0.0])
-                .or_else(|| Some([get(median)?, get(spread)?]))
-                .or_else(|| Some([get(min)?, get(max)?]))
-        };
-        let radius = pair(
-            Quantity::CloudRadius,
-            Quantity::CloudRadiusMedian,
-            Quantity::CloudRadiusSpread,
-            Quantity::CloudRadiusMin,
-            Quantity::CloudRadiusMax,
-        );
-        let density = pair(
-            Quantity::CloudDensity,
-            Quantity::CloudDensityMedian,
-            Quantity::CloudDensitySpread,
-            Quantity::CloudDensityMin,
-            Quantity::CloudDensityMax,
-        );
-        for (name, spec, values) in
-            [("cloud.radius", &scene.radius, radius), ("cloud.density", &scene.density, density)]
-        {
+        let radius = self.scalar_parameters(RADIUS);
+        let density = self.scalar_parameters(DENSITY);
+        let mut checks = vec![("cloud.radius", &scene.radius, radius), ("cloud.density", &scene.density, density)];
+        if let Some(injection) = &scene.injection {
+            checks.push(("inlet.radius", &injection.radius, self.scalar_parameters(INLET_RADIUS)));
+            checks.push(("inlet.density", &injection.density, self.scalar_parameters(INLET_DENSITY)));
+            if let (Some(domain), Some(p)) = (&scene.domain, self.vector(Quantity::InletPosition))
+                && !domain.contains(p.into())
+            {
+                return Err(Failure::error(format!(
+                    "inlet.position = {} m is outside cloud.domain",
+                    Decimals(p.as_slice())
+                )));
+            }
+        }
+        for (name, spec, values) in checks {
             if let (crate::scene::ScalarSpec::Uniform { .. }, Some([lo, hi])) = (spec, values)
                 && lo > hi
             {
@@ -105,3 +108,36 @@ impl Instance {
         Cloud::draw(&draw).map_err(|e| Failure::error(format!("parcel {}: {}", e.parcel + 1, e.message)))
     }
 }
+
+/// The cloud's radius quantities: one value, median, spread, min, max.
+const RADIUS: [Quantity; 5] = [
+    Quantity::CloudRadius,
+    Quantity::CloudRadiusMedian,
+    Quantity::CloudRadiusSpread,
+    Quantity::CloudRadiusMin,
+    Quantity::CloudRadiusMax,
+];
+/// The cloud's density quantities.
+const DENSITY: [Quantity; 5] = [
+    Quantity::CloudDensity,
+    Quantity::CloudDensityMedian,
+    Quantity::CloudDensitySpread,
+    Quantity::CloudDensityMin,
+    Quantity::CloudDensityMax,
+];
+/// The injected parcels' radius quantities.
+pub(super) const INLET_RADIUS: [Quantity; 5] = [
+    Quantity::InletRadius,
+    Quantity::InletRadiusMedian,
+    Quantity::InletRadiusSpread,
+    Quantity::InletRadiusMin,
+    Quantity::InletRadiusMax,
+];
+/// The injected parcels' density quantities.
+pub(super) const INLET_DENSITY: [Quantity; 5] = [
+    Quantity::InletDensity,
+    Quantity::InletDensityMedian,
+    Quantity::InletDensitySpread,
+    Quantity::InletDensityMin,
+    Quantity::InletDensityMax,
+];

@@ -6,8 +6,8 @@ use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
 use super::super::body::Body;
-use super::super::cloud::Boundary;
-use super::super::layout::Quantity;
+use super::super::cloud::{Boundary, Failing, Feed, Step};
+use super::super::layout::{Layout, Quantity};
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
 use super::super::variables::Causality;
@@ -104,6 +104,27 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// The feed as the values set it now, in a scene with an injection.
+    fn feed<'a>(&self, layout: &'a Layout) -> Option<Feed<'a>> {
+        let scene = layout.cloud.as_ref()?.injection.as_ref()?;
+        let mass_flow = self.required(Quantity::InletMassFlow);
+        let parcel_mass = match self.quantity(Quantity::InletParcelMass, 0) {
+            Some(m) => m,
+            None => mass_flow / self.required(Quantity::InletParcelRate),
+        };
+        let vector = |q: Quantity| self.vector(q).map(Into::into);
+        Some(Feed {
+            scene,
+            mass_flow,
+            parcel_mass,
+            radius: self.scalar_parameters(super::start::INLET_RADIUS).unwrap_or_default(),
+            density: self.scalar_parameters(super::start::INLET_DENSITY).unwrap_or_default(),
+            position: vector(Quantity::InletPosition),
+            velocity: vector(Quantity::InletVelocity),
+            slip: vector(Quantity::InletSlip),
+        })
+    }
+
     /// fmi2DoStep of a cloud scene, the step's arguments checked: every parcel by its own
     /// integrator (see [`super::cloud`]).
     fn step_cloud(&mut self, t: f64, h: f64) -> CallResult {
@@ -125,30 +146,52 @@ impl Instance {
             restitution: self.quantity(Quantity::WallRestitution, 0).unwrap_or(1.0),
             friction: self.quantity(Quantity::WallFriction, 0).unwrap_or(0.0),
         });
-        let template = self.solver;
-        let start = self.start_time;
+        let feed = self.feed(&layout);
+        let step = Step {
+            fluid: &fluid,
+            forces: &forces,
+            a_f,
+            template: self.solver,
+            h,
+            boundary,
+            feed,
+            times: (t, self.start_time),
+        };
         let threads = self.threads();
         let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
         let parallel = cloud.is_parallel();
-        let advanced = self.workers.run(threads, parallel, |pool| {
-            cloud.advance(&fluid, &forces, a_f, template, h, boundary, (t, start), pool)
-        });
+        let advanced = self.workers.run(threads, parallel, |pool| cloud.advance(&step, pool));
+        let refused = cloud.fed.refused_last;
+        let which = |failing: Failing| match failing {
+            Failing::Parcel(i) => format!("parcel {}", i + 1),
+            Failing::Injected(n) => format!("parcel {} of the feed (injected in this step)", n + 1),
+        };
         match advanced {
             Ok(()) => {}
-            Err((parcel, e @ SolveError::Unstable { .. })) => {
+            Err((failing, e @ SolveError::Unstable { .. })) => {
                 self.state = States::STEP_FAILED;
                 self.log(Status::Discard, LogCategory::StatusDiscard, || {
-                    format!("fmi2DoStep: step from t = {} s discarded: parcel {}: {e}", Decimal(t), parcel + 1)
+                    format!("fmi2DoStep: step from t = {} s discarded: {}: {e}", Decimal(t), which(failing))
                 });
                 return Ok(Status::Discard);
             }
-            Err((parcel, e)) => {
+            Err((failing, e)) => {
                 return Err(Failure::error(format!(
-                    "integration from t = {} s failed for parcel {}: {e}",
+                    "integration from t = {} s failed for {}: {e}",
                     Decimal(t),
-                    parcel + 1
+                    which(failing)
                 )));
             }
+        }
+        if advanced.is_ok() && refused > 0 {
+            // Once per step, however many were refused; the run goes on.
+            self.log(Status::Warning, LogCategory::StatusWarning, || {
+                format!(
+                    "fmi2DoStep from t = {} s: every slot of the cloud was taken, {refused} fed parcels refused \
+                     (counted in inlet.mass_refused); a larger cloud.count makes room",
+                    Decimal(t)
+                )
+            });
         }
         let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
         self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());

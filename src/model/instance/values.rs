@@ -121,6 +121,10 @@ impl Instance {
             Computed::OutletMassFlow(face) => cloud.escaped.mass_flow(face),
             Computed::Deposited(face) => cloud.escaped.deposited[face.index()],
             Computed::EscapedThrough(face) => cloud.escaped.through[face.index()],
+            Computed::OutletClassFlow(face) => cloud.class_flow(face, c),
+            Computed::InletInjectedMass => cloud.fed.injected_mass,
+            Computed::InletRefusedMass => cloud.fed.refused_mass,
+            Computed::InletPendingMass => cloud.fed.pending,
             Computed::CloudMeanResidenceTime => {
                 let e = cloud.escaped;
                 if e.mass > 0.0 { e.mass_time / e.mass } else { 0.0 }

@@ -180,6 +180,65 @@ quantities! {
     DepositedBottom: 1, Some(Computed::Deposited(Face::Bottom));
     /// Output: mass deposited on the top wall \[kg\].
     DepositedTop: 1, Some(Computed::Deposited(Face::Top));
+    /// Input: the feed's mass flow of real particles \[kg/s\] (a scene with an injection).
+    InletMassFlow: 1, None;
+    /// Parameter: the real mass one injected parcel stands for \[kg\].
+    InletParcelMass: 1, None;
+    /// Parameter: injected parcels per second \[1/s\].
+    InletParcelRate: 1, None;
+    /// Parameter: the one radius of every injected parcel \[m\].
+    InletRadius: 1, None;
+    /// Parameter: median of the injected parcels' log-normal radius \[m\].
+    InletRadiusMedian: 1, None;
+    /// Parameter: geometric standard deviation of the injected log-normal radius \[1\].
+    InletRadiusSpread: 1, None;
+    /// Parameter: lower bound of the injected uniform radius \[m\].
+    InletRadiusMin: 1, None;
+    /// Parameter: upper bound of the injected uniform radius \[m\].
+    InletRadiusMax: 1, None;
+    /// Parameter: the one density of every injected parcel \[kg/m³\].
+    InletDensity: 1, None;
+    /// Parameter: median of the injected parcels' log-normal density \[kg/m³\].
+    InletDensityMedian: 1, None;
+    /// Parameter: geometric standard deviation of the injected log-normal density \[1\].
+    InletDensitySpread: 1, None;
+    /// Parameter: lower bound of the injected uniform density \[kg/m³\].
+    InletDensityMin: 1, None;
+    /// Parameter: upper bound of the injected uniform density \[kg/m³\].
+    InletDensityMax: 1, None;
+    /// Parameter: the one point where parcels are injected \[m\].
+    InletPosition: 3, None;
+    /// Parameter: the one velocity injected parcels start with \[m/s\].
+    InletVelocity: 3, None;
+    /// Parameter: the injected parcels' slip over the fluid velocity \[m/s\].
+    InletSlip: 3, None;
+    /// Output: mass of the real particles injected so far \[kg\].
+    InletInjectedMass: 1, Some(Computed::InletInjectedMass);
+    /// Output: mass the feed brought while every slot was taken \[kg\].
+    InletRefusedMass: 1, Some(Computed::InletRefusedMass);
+    /// Output: mass fed but not yet injected: less than one parcel's \[kg\].
+    InletPendingMass: 1, Some(Computed::InletPendingMass);
+    /// Output: mass of the real particles in the domain \[kg\] (as `cloud.mass`, named for the
+    /// plant's mass balance).
+    CloudHoldup: 1, Some(Computed::CloudMass);
+    /// Output, per size class (the component is the class): mass flow out through the west face
+    /// over the last step \[kg/s\].
+    OutletClassWest: 1, Some(Computed::OutletClassFlow(Face::West));
+    /// Output, per size class (the component is the class): mass flow out through the east face
+    /// over the last step \[kg/s\].
+    OutletClassEast: 1, Some(Computed::OutletClassFlow(Face::East));
+    /// Output, per size class (the component is the class): mass flow out through the south face
+    /// over the last step \[kg/s\].
+    OutletClassSouth: 1, Some(Computed::OutletClassFlow(Face::South));
+    /// Output, per size class (the component is the class): mass flow out through the north face
+    /// over the last step \[kg/s\].
+    OutletClassNorth: 1, Some(Computed::OutletClassFlow(Face::North));
+    /// Output, per size class (the component is the class): mass flow out through the bottom face
+    /// over the last step \[kg/s\].
+    OutletClassBottom: 1, Some(Computed::OutletClassFlow(Face::Bottom));
+    /// Output, per size class (the component is the class): mass flow out through the top face
+    /// over the last step \[kg/s\].
+    OutletClassTop: 1, Some(Computed::OutletClassFlow(Face::Top));
 }
 
 /// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
@@ -234,6 +293,14 @@ pub enum Computed {
     OutletMassFlow(Face),
     /// The `Deposited*` quantities: the mass deposited on one wall.
     Deposited(Face),
+    /// [`Quantity::InletInjectedMass`].
+    InletInjectedMass,
+    /// [`Quantity::InletRefusedMass`].
+    InletRefusedMass,
+    /// [`Quantity::InletPendingMass`].
+    InletPendingMass,
+    /// The `OutletClass*` quantities: one face's outflow over the last step in one size class.
+    OutletClassFlow(Face),
 }
 
 impl Quantity {
@@ -264,6 +331,18 @@ impl Quantity {
             Face::North => Quantity::OutletNorth,
             Face::Bottom => Quantity::OutletBottom,
             Face::Top => Quantity::OutletTop,
+        }
+    }
+
+    /// The per-size-class outflow output of `face`.
+    pub const fn outlet_class_flow(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::OutletClassWest,
+            Face::East => Quantity::OutletClassEast,
+            Face::South => Quantity::OutletClassSouth,
+            Face::North => Quantity::OutletClassNorth,
+            Face::Bottom => Quantity::OutletClassBottom,
+            Face::Top => Quantity::OutletClassTop,
         }
     }
 

@@ -28,6 +28,14 @@ pub mod stream {
     pub const VELOCITY_Y: u64 = 7;
     /// The z component of the initial velocity.
     pub const VELOCITY_Z: u64 = 8;
+    /// An injected parcel's radius, drawn from the injection's seed (as are those below).
+    pub const INLET_RADIUS: u64 = 9;
+    /// An injected parcel's density.
+    pub const INLET_DENSITY: u64 = 10;
+    /// The components of an injected parcel's position (in a box, or on a face).
+    pub const INLET_POSITION: [u64; 3] = [11, 12, 13];
+    /// The components of an injected parcel's velocity (in a box).
+    pub const INLET_VELOCITY: [u64; 3] = [14, 15, 16];
 }
 
 /// The increment of splitmix64 (2⁶⁴ divided by the golden ratio, made odd).

@@ -1,6 +1,7 @@
 //! A cloud scene's variables: its parameters (one value, or a distribution's), its aggregate
 //! outputs, and the per-parcel variables that come after all others.
 
+use crate::decimal::Decimal;
 use crate::scene::{CloudScene, Domain, Face, ScalarSpec, Scene, SceneError, VectorSpec};
 
 use super::super::super::cloud::PARALLEL_FROM;
@@ -26,21 +27,28 @@ pub(super) const CLOUD_PARAMETERS: [Quantity; 13] = [
 ];
 
 /// The quantities of one scalar parcel property: one value, median, spread, min, max.
-struct ScalarQuantities {
-    key: &'static str,
-    what: &'static str,
-    unit: Unit,
-    quantities: [Quantity; 5],
+pub(super) struct ScalarQuantities {
+    /// The variables' name stem (`cloud.radius`), which is also the scene's key.
+    pub key: &'static str,
+    /// What the property is, capitalised (`Radius`).
+    pub what: &'static str,
+    /// Whose property it is, singular (`parcel`).
+    pub whose: &'static str,
+    /// Its unit.
+    pub unit: Unit,
+    /// One value, median, spread, min, max.
+    pub quantities: [Quantity; 5],
 }
 
 /// The parameters of one scalar parcel property, as the scene gives it.
-fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> Result<(), SceneError> {
+pub(super) fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> Result<(), SceneError> {
     use Causality::Parameter;
     let [value, median, spread, min, max] = q.quantities;
     let name = |suffix: &str| format!("{}{suffix}", q.key);
+    let whose = q.whose;
     match spec {
         ScalarSpec::Value(v) => b.declare(
-            Declaration::new(value, name(""), Parameter, format!("{} of every parcel (> 0)", q.what))
+            Declaration::new(value, name(""), Parameter, format!("{} of every {whose} (> 0)", q.what))
                 .unit(q.unit)
                 .domain(Domain::Positive)
                 .start(v, q.key),
@@ -52,7 +60,7 @@ fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> R
                     median,
                     name(".median"),
                     Parameter,
-                    format!("Median of the parcels' log-normal {} (> 0)", q.what.to_lowercase()),
+                    format!("Median of the {whose}s' log-normal {} (> 0)", q.what.to_lowercase()),
                 )
                 .unit(q.unit)
                 .domain(Domain::Positive)
@@ -63,7 +71,10 @@ fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> R
                     spread,
                     name(".geometric_std"),
                     Parameter,
-                    format!("Geometric standard deviation of the parcels' log-normal {} (>= 1)", q.what.to_lowercase()),
+                    format!(
+                        "Geometric standard deviation of the {whose}s' log-normal {} (>= 1)",
+                        q.what.to_lowercase()
+                    ),
                 )
                 .unit(Unit::One)
                 .domain(Domain::Range { min: 1.0, max: 1e3 })
@@ -77,7 +88,7 @@ fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuantities) -> R
                         quantity,
                         name(suffix),
                         Parameter,
-                        format!("{text} bound of the parcels' uniform {} (> 0)", q.what.to_lowercase()),
+                        format!("{text} bound of the {whose}s' uniform {} (> 0)", q.what.to_lowercase()),
                     )
                     .unit(q.unit)
                     .domain(Domain::Positive)
@@ -109,6 +120,7 @@ pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> R
         &ScalarQuantities {
             key: "cloud.radius",
             what: "Radius",
+            whose: "parcel",
             unit: Unit::Metre,
             quantities: [
                 Quantity::CloudRadius,
@@ -125,6 +137,7 @@ pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> R
         &ScalarQuantities {
             key: "cloud.density",
             what: "Material density",
+            whose: "parcel",
             unit: Unit::KilogramPerCubicMetre,
             quantities: [
                 Quantity::CloudDensity,
@@ -335,6 +348,31 @@ pub(super) fn declare_cloud_outputs(
                 .domain(Domain::NonNegative),
                 &motion,
             ))?;
+            if domain.class_count() > 0 {
+                let edges = &domain.size_classes;
+                let d = Declaration::new(
+                    Quantity::outlet_class_flow(face),
+                    format!("outlet.{}.mass_flow", face.name()),
+                    Output,
+                    format!(
+                        "Mass flow of real particles out through cloud.domain's {} face over the last step",
+                        face.name()
+                    ),
+                )
+                .unit(Unit::KilogramPerSecond)
+                .domain(Domain::NonNegative);
+                b.declare_classes(with(d, &motion), domain.class_count(), |k| {
+                    let metres = |x: f64| format!("{} m", Decimal(x));
+                    match (k.checked_sub(2).map(|i| edges[i]), edges.get(k - 1)) {
+                        (None, Some(&hi)) => format!("in size class {k}: diameters below {}", metres(hi)),
+                        (Some(lo), Some(&hi)) => {
+                            format!("in size class {k}: diameters from {} to below {}", metres(lo), metres(hi))
+                        }
+                        (Some(lo), None) => format!("in size class {k}: diameters from {} up", metres(lo)),
+                        (None, None) => unreachable!("a class has an edge"),
+                    }
+                })?;
+            }
         }
     }
     if outputs.walls

@@ -9,6 +9,7 @@ use crate::scene::{DeclaredEffect, Domain, Located, Scene, SceneError};
 use crate::solver::MethodKind;
 
 mod cloud;
+mod injection;
 
 use super::super::variables::{BaseType, Causality, Initial, Unit, Variability};
 use super::parcels::ParcelBlock;
@@ -16,6 +17,7 @@ use super::{EffectVariables, Layout, Quantity, Variable};
 use cloud::{
     CLOUD_PARAMETERS, declare_cloud_controls, declare_cloud_outputs, declare_cloud_parameters, declare_parcel_outputs,
 };
+use injection::{declare_injection, declare_injection_outputs};
 
 /// The most threads `cloud.threads` may ask for.
 pub const MAX_THREADS: usize = 1024;
@@ -114,6 +116,27 @@ impl Builder<'_> {
         }
         let variables = self.variables_of(d)?;
         self.variables.extend(variables);
+        Ok(())
+    }
+
+    /// Declares a scalar quantity with one variable per class, `<name>[k]` (k from 1), the
+    /// class k − 1 in the component; `describe(k)` says what class k holds.
+    fn declare_classes(
+        &mut self,
+        d: Declaration,
+        classes: usize,
+        describe: impl Fn(usize) -> String,
+    ) -> Result<(), SceneError> {
+        self.offsets[d.quantity.index()] = Some(self.variables.len() as u32);
+        let template = self.variables_of(d)?.remove(0);
+        for k in 0..classes {
+            self.variables.push(Variable {
+                name: format!("{}[{}]", template.name, k + 1),
+                description: format!("{} {}", template.description, describe(k + 1)),
+                component: k,
+                ..template.clone()
+            });
+        }
         Ok(())
     }
 
@@ -235,7 +258,12 @@ impl Layout {
         }
         match &scene.cloud {
             None => declare_particle(&mut b, scene)?,
-            Some(cloud) => declare_cloud_parameters(&mut b, cloud)?,
+            Some(cloud) => {
+                declare_cloud_parameters(&mut b, cloud)?;
+                if let Some(injection) = &cloud.injection {
+                    declare_injection(&mut b, injection)?;
+                }
+            }
         }
         let mut declared_effects = Vec::new();
         for effect in &effects.declared {
@@ -295,6 +323,13 @@ impl Layout {
         let outputs = scene.outputs;
         if let Some(cloud) = &scene.cloud {
             declare_cloud_outputs(&mut b, cloud, &declared_effects, &drag_depends)?;
+            if cloud.injection.is_some() {
+                let mut motion: Vec<u32> = Vec::new();
+                for q in CLOUD_PARAMETERS {
+                    motion.extend(b.vrs(q));
+                }
+                declare_injection_outputs(&mut b, &motion)?;
+            }
         }
         if scene.cloud.is_none() && outputs.position {
             let d =

@@ -1,0 +1,187 @@
+//! Parcels fed into the cloud during a step, each at its own time.
+//!
+//! The feed's mass is carried from step to step (`pending`): over a step of `h` at a mass flow
+//! ṁ it grows by ṁ·h, and every time it reaches one parcel's mass a parcel is injected, at the
+//! time inside the step at which it did: τ_j = (j·m − pending_0)/ṁ. So the injected mass plus
+//! what is pending (less than one parcel) plus what was refused is ∫ṁ dt, and no parcel is
+//! lumped at a communication point: results converge with the communication step as the
+//! method does. Each injected parcel is integrated from its τ to the step's end with a fresh
+//! integrator, under the fluid velocity it has at τ; it may meet the walls in the rest of the
+//! step like any other.
+//!
+//! A step first integrates the parcels it will inject into its scratch (so that a failing
+//! integration changes nothing), then, once the cloud's own parcels have moved and left, puts
+//! them into the free slots in time order; what does not fit is refused and counted.
+
+use serde::{Deserialize, Serialize};
+
+use crate::physics::{Fluid, Particle, Vec3};
+use crate::scene::sampling::{stream, unit_draw};
+use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity};
+use crate::solver::{Integrator, Method, Problem, SolveError};
+
+use super::{Motion, scalar};
+
+/// The injection as the instance's values set it now.
+#[derive(Clone, Copy, Debug)]
+pub struct Feed<'a> {
+    /// The scene's injection.
+    pub scene: &'a InjectionScene,
+    /// `inlet.mass_flow` \[kg/s\] (≥ 0).
+    pub mass_flow: f64,
+    /// The real mass of one injected parcel \[kg\]: `inlet.parcel_mass`, or `inlet.mass_flow`
+    /// over `inlet.parcels_per_second`.
+    pub parcel_mass: f64,
+    /// The radius parameters (one value, or a distribution's two).
+    pub radius: [f64; 2],
+    /// The density parameters.
+    pub density: [f64; 2],
+    /// `inlet.position.*`, for one injection point.
+    pub position: Option<[f64; 3]>,
+    /// `inlet.velocity.*`, for one velocity.
+    pub velocity: Option<[f64; 3]>,
+    /// `inlet.slip.*`, for a velocity relative to the fluid's.
+    pub slip: Option<[f64; 3]>,
+}
+
+/// What the feed has brought so far: part of the cloud's state.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Fed {
+    /// Mass of the real particles injected \[kg\].
+    pub injected_mass: f64,
+    /// Mass the feed brought while no slot was free \[kg\].
+    pub refused_mass: f64,
+    /// Mass fed but not injected yet: less than one parcel's \[kg\].
+    pub pending: f64,
+    /// Parcels fed so far (injected or refused): the index of the next one's draws.
+    pub fed: u64,
+    /// Parcels refused in the last step.
+    pub refused_last: u64,
+}
+
+/// A parcel the step injects, integrated to the step's end but not in the cloud yet.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Newcomer {
+    /// Its time in the step \[s\].
+    pub time: f64,
+    /// Radius and density.
+    pub particle: [f64; 2],
+    /// Its real particles, relative to the cloud's parcel size.
+    pub weight: f64,
+    /// Its motion when injected.
+    pub start: Motion,
+    /// Its motion at the step's end (before the walls).
+    pub end: Motion,
+}
+
+/// The parcels a step of `h` injects: how many, their mass, and when.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Schedule {
+    /// Parcels fed in the step.
+    pub count: u64,
+    /// The real mass of each \[kg\].
+    pub parcel_mass: f64,
+    /// The pending mass at the step's start \[kg\].
+    pending: f64,
+    /// The feed's mass flow \[kg/s\].
+    mass_flow: f64,
+    /// The step \[s\].
+    h: f64,
+}
+
+impl Schedule {
+    /// The schedule of `feed` over a step of `h`, from `fed`'s pending mass.
+    pub fn of(feed: &Feed, fed: &Fed, h: f64) -> Schedule {
+        let total = fed.pending + feed.mass_flow * h;
+        let count = if feed.mass_flow > 0.0 && feed.parcel_mass > 0.0 {
+            // Far beyond any cloud's capacity already: what cannot be injected is refused.
+            (total / feed.parcel_mass).floor().min(1e15) as u64
+        } else {
+            0
+        };
+        Schedule { count, parcel_mass: feed.parcel_mass, pending: fed.pending, mass_flow: feed.mass_flow, h }
+    }
+
+    /// The time in the step at which parcel `j` (from 0) of the step is fed.
+    pub fn time(&self, j: u64) -> f64 {
+        (((j + 1) as f64 * self.parcel_mass - self.pending) / self.mass_flow).clamp(0.0, self.h)
+    }
+
+    /// The pending mass at the step's end.
+    pub fn pending_after(&self) -> f64 {
+        (self.pending + self.mass_flow * self.h - self.count as f64 * self.parcel_mass).max(0.0)
+    }
+}
+
+impl Feed<'_> {
+    /// Parcel number `n` of the feed (from 0) as it appears at `time` in a step that began with
+    /// `fluid`'s velocity changing at `a_f`, in `domain`; its weight is for a cloud of
+    /// `parcel_size`.
+    pub(super) fn draw(
+        &self,
+        n: u64,
+        time: f64,
+        fluid: &Fluid,
+        a_f: Vec3,
+        domain: Option<&CloudDomain>,
+        parcel_size: f64,
+    ) -> (Motion, [f64; 2], f64) {
+        let scene = self.scene;
+        let seed = scene.seed;
+        let i = n as usize;
+        let radius = scalar(&scene.radius, self.radius, seed, stream::INLET_RADIUS, i);
+        let density = scalar(&scene.density, self.density, seed, stream::INLET_DENSITY, i);
+        let box_draw = |min: &[f64; 3], max: &[f64; 3], streams: [u64; 3]| -> [f64; 3] {
+            std::array::from_fn(|c| min[c] + unit_draw(seed, streams[c], n) * (max[c] - min[c]))
+        };
+        let position = match &scene.place {
+            InjectionPlace::Vector(crate::scene::VectorSpec::Box { min, max }) => {
+                box_draw(min, max, stream::INLET_POSITION)
+            }
+            InjectionPlace::Vector(_) => self.position.expect("one injection point is a parameter"),
+            InjectionPlace::Face(face) => {
+                let domain = domain.expect("injection on a face has a domain (the scene checks)");
+                on_face(domain, *face, box_draw(&domain.min, &domain.max, stream::INLET_POSITION))
+            }
+        };
+        let velocity = match &scene.velocity {
+            InjectionVelocity::Vector(crate::scene::VectorSpec::Box { min, max }) => {
+                box_draw(min, max, stream::INLET_VELOCITY)
+            }
+            InjectionVelocity::Vector(_) => self.velocity.expect("one injection velocity is a parameter"),
+            InjectionVelocity::FluidRelative(_) => {
+                let slip = Vec3::from(self.slip.expect("the slip is a parameter"));
+                (fluid.velocity + a_f * time + slip).into()
+            }
+        };
+        let mass = Particle { radius, density }.mass();
+        let motion = Motion { position, velocity, next_step: 0.0, carried: [f64::NAN; 3] };
+        (motion, [radius, density], self.parcel_mass / (parcel_size * mass))
+    }
+}
+
+/// `x` moved onto `face`'s plane.
+fn on_face(domain: &CloudDomain, face: Face, mut x: [f64; 3]) -> [f64; 3] {
+    x[face.axis()] = domain.wall(face);
+    x
+}
+
+/// Integrates a newcomer injected at `time` from its start to the step's end `h`, under
+/// `problem` (seen from the step's start) with a fresh copy of `template`.
+pub(super) fn integrate(
+    start: &Motion,
+    problem: &Problem,
+    template: Integrator,
+    time: f64,
+    h: f64,
+) -> Result<(Motion, u64), SolveError> {
+    let rest = h - time;
+    if rest <= 0.0 {
+        return Ok((*start, 0));
+    }
+    let mut integrator = start.integrator(template);
+    let (state, stats) = integrator.advance(&problem.later(time), &start.state(), rest)?;
+    let mut end = *start;
+    end.remember(&state, &integrator);
+    Ok((end, stats.accepted))
+}
