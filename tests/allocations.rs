@@ -141,6 +141,7 @@ fn a_cloud_do_step_allocates_nothing_in_steady_state() {
     assert!(parsed.is_ok() && OURS.swap(0, Ordering::Relaxed) > 0, "the backtraces do not name particle_drag_fmu");
     FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clear();
     on_the_calling_thread();
+    fed_clouds();
     on_its_own_threads();
 }
 
@@ -160,6 +161,34 @@ fn on_the_calling_thread() {
         assert!(
             counts.iter().all(|&c| c == 0) && queue == 0,
             "{count} parcels, {method}: allocations per doStep {counts:?} ({queue} by a job queue); the first:\n{first}"
+        );
+    }
+}
+
+/// [`scene`] fed while it runs, with walls that deposit and reflect: the feed fills the slots
+/// the parcels leave, each newcomer integrated from its own time and meeting the walls.
+fn fed(count: usize, method: &str) -> String {
+    // (It starts a third full, so that no slot is lacking: a refusal's warning is a message.)
+    scene(count, method).replace(&format!("count = {count}\n"), &format!("count = {count}\ninitial = {}\n", count / 3)).replace(
+        "faces = [\"top\", \"bottom\"]\n",
+        "faces = [\"top\", \"bottom\"]\nwalls = { west = \"reflect\", east = \"deposit\" }\nsize_classes = [4e-5, 8e-5]\n",
+    ) + "[cloud.injection]\nmass_flow = 2e-6\nparcel_mass = 4e-9\n\
+         position = { box = { min = [0.2, 0.2, 0.2], max = [0.8, 0.8, 0.8] } }\n\
+         velocity = { box = { min = [-3.0, -3.0, -3.0], max = [3.0, 3.0, 3.0] } }\n\
+         radius = { lognormal = { median = 3e-5, geometric_std = 1.6, min = 1e-5, max = 1e-4 } }\n"
+}
+
+fn fed_clouds() {
+    // A fed cloud: injection (a few parcels a step), crossings, walls and size classes counted.
+    for (count, method) in
+        [(300, "method = \"exponential_euler\"\nstep = 0.0005\n"), (300, "method = \"exponential_rosenbrock\"\n")]
+    {
+        let (counts, queue, left) = allocations_per_step(&fed(count, method), 1, 10, 40);
+        assert!(left > 0, "fed, {method}: no parcel left while counting");
+        let first = FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clone();
+        assert!(
+            counts.iter().all(|&c| c == 0) && queue == 0,
+            "fed, {count} slots, {method}: allocations per doStep {counts:?} ({queue} by a job queue); the first:\n{first}"
         );
     }
 }
