@@ -18,9 +18,11 @@ use serde::{Deserialize, Serialize};
 use crate::physics::{Fluid, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity};
-use crate::solver::{Integrator, Method, Problem, SolveError};
+use crate::solver::{Integrator, Method, SolveError};
 
-use super::{Motion, scalar};
+use super::step::Frozen;
+use super::walls::{self, Fate};
+use super::{Boundary, Motion, scalar};
 
 /// The injection as the instance's values set it now.
 #[derive(Clone, Copy, Debug)]
@@ -59,7 +61,8 @@ pub struct Fed {
     pub refused_last: u64,
 }
 
-/// A parcel the step injects, integrated to the step's end but not in the cloud yet.
+/// A parcel the step injects, integrated to the step's end and through the walls, but not in
+/// the cloud yet.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Newcomer {
     /// Its time in the step \[s\].
@@ -68,10 +71,12 @@ pub(super) struct Newcomer {
     pub particle: [f64; 2],
     /// Its real particles, relative to the cloud's parcel size.
     pub weight: f64,
-    /// Its motion when injected.
-    pub start: Motion,
-    /// Its motion at the step's end (before the walls).
+    /// Its motion at the step's end, or where it left or stopped.
     pub end: Motion,
+    /// What the walls did with it.
+    pub fate: Fate,
+    /// The internal steps it took.
+    pub steps: u64,
 }
 
 /// The parcels a step of `h` injects: how many, their mass, and when.
@@ -166,22 +171,35 @@ fn on_face(domain: &CloudDomain, face: Face, mut x: [f64; 3]) -> [f64; 3] {
     x
 }
 
-/// Integrates a newcomer injected at `time` from its start to the step's end `h`, under
-/// `problem` (seen from the step's start) with a fresh copy of `template`.
-pub(super) fn integrate(
-    start: &Motion,
-    problem: &Problem,
-    template: Integrator,
+/// Parcel `number` of `feed`, fed at `time` in the step `frozen` describes: drawn, integrated
+/// from `time` to the step's end with a fresh copy of `template` under the fluid velocity of its
+/// time, and taken through the walls of `boundary` if it ends outside. A pure function of its
+/// arguments, so that a step's newcomers arrive on the pool.
+pub(super) fn arrive(
+    feed: &Feed,
+    number: u64,
     time: f64,
-    h: f64,
-) -> Result<(Motion, u64), SolveError> {
-    let rest = h - time;
-    if rest <= 0.0 {
-        return Ok((*start, 0));
+    frozen: &Frozen,
+    template: Integrator,
+    boundary: Option<Boundary>,
+    parcel_size: f64,
+) -> Result<Newcomer, SolveError> {
+    let domain = boundary.map(|b| b.domain);
+    let (start, particle, weight) = feed.draw(number, time, frozen.fluid, frozen.a_f, domain, parcel_size);
+    let problem = frozen.problem(&particle).later(time);
+    let (mut end, mut steps) = (start, 0);
+    let rest = frozen.h - time;
+    if rest > 0.0 {
+        let mut integrator = start.integrator(template);
+        let (state, stats) = integrator.advance(&problem, &start.state(), rest)?;
+        end.remember(&state, &integrator);
+        steps = stats.accepted;
     }
-    let mut integrator = start.integrator(template);
-    let (state, stats) = integrator.advance(&problem.later(time), &start.state(), rest)?;
-    let mut end = *start;
-    end.remember(&state, &integrator);
-    Ok((end, stats.accepted))
+    let mut fate = Fate::Inside;
+    if let Some(b) = boundary
+        && !b.domain.contains(end.position)
+    {
+        (end, fate) = walls::resolve(start, end, problem, template, (time, frozen.h), b);
+    }
+    Ok(Newcomer { time, particle, weight, end, fate, steps })
 }

@@ -19,6 +19,7 @@ mod crossing;
 mod injection;
 mod step;
 mod sums;
+mod walls;
 
 use serde::{Deserialize, Serialize};
 

@@ -6,16 +6,12 @@ use rayon::ThreadPool;
 use rayon::prelude::*;
 
 use crate::physics::{Fluid, Forces, Particle, Vec3};
-use crate::scene::{CloudDomain, Face, WallLaw};
+use crate::scene::{CloudDomain, Face};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
-use super::{Boundary, CHUNK, Cloud, Failing, Motion, Step, crossing, injection};
-
-/// At most this many bounces of one parcel in one step; then it rests on the wall.
-const MAX_BOUNCES: usize = 8;
-/// A bounce this close (as a fraction of the step) to the step's end ends the step on the wall.
-const RESTING: f64 = 1e-12;
+use super::walls::{self, Fate};
+use super::{CHUNK, Cloud, Failing, Motion, Step, injection};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -31,15 +27,38 @@ pub(super) struct Scratch {
     results: Vec<ChunkResult>,
     /// Whether the parcel in each slot left the domain in this step.
     gone: Vec<bool>,
-    /// The lane kernel's working memory, one per chunk (chunks run in parallel).
-    lanes: Vec<batch::Buffers>,
+    /// Each chunk's working memory (chunks run in parallel).
+    lanes: Vec<ChunkBuffers>,
     /// The slots in their new order, and the particles (with weight and birth) and ids in it
     /// (the stable partition).
     order: Vec<usize>,
     particles: Vec<([f64; 2], f64, f64)>,
     ids: Vec<u32>,
-    /// The parcels the step injects, integrated to its end.
-    newcomers: Vec<injection::Newcomer>,
+    /// The parcels the step injects, integrated to its end and through the walls.
+    newcomers: Vec<Result<injection::Newcomer, (u64, SolveError)>>,
+    /// The slots a fed cloud's parcels left in the step, in order.
+    holes: Vec<usize>,
+}
+
+/// What a parcel is made of and when it came: what its counts need, in a slot or not.
+#[derive(Clone, Copy, Debug)]
+struct Grain {
+    /// Radius and density.
+    particle: [f64; 2],
+    /// Real particles relative to the cloud's parcel size.
+    weight: f64,
+    /// When it entered, after the run's start \[s\].
+    born: f64,
+}
+
+/// One chunk's working memory.
+#[derive(Debug, Default)]
+struct ChunkBuffers {
+    /// The lane kernel's.
+    lanes: batch::Buffers,
+    /// The chunk's parcels (by their place in it) that ended the step outside the domain, and
+    /// what the walls did with each.
+    fates: Vec<(usize, Fate)>,
 }
 
 impl Clone for Scratch {
@@ -77,6 +96,7 @@ impl Cloud {
             scratch.order.reserve(capacity);
             scratch.particles.reserve(capacity);
             scratch.ids.reserve(capacity);
+            scratch.holes.reserve(capacity);
         }
         let particles = &self.particles[..active];
         let old = &self.motion[..active];
@@ -84,19 +104,36 @@ impl Cloud {
             Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
             _ => None,
         };
-        type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut batch::Buffers));
+        type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut ChunkBuffers));
         let frozen = Frozen { fluid, forces, a_f, h };
+        // Each chunk integrates its parcels, then takes those that ended outside the domain through
+        // the walls (each its own integration), keeping their fates for the counts below.
         let chunk_step = |(k, (((new, old), particles), buffers)): Chunk| {
             let offset = k * CHUNK;
-            match vector_step {
-                Some(step) => lanes_chunk(old, new, particles, &frozen, step, buffers),
+            let steps = match vector_step {
+                Some(step) => lanes_chunk(old, new, particles, &frozen, step, &mut buffers.lanes),
                 None => scalar_chunk(old, new, particles, &frozen, template),
             }
-            .map_err(|(j, e)| (offset + j, e))
+            .map_err(|(j, e)| (offset + j, e))?;
+            buffers.fates.clear();
+            if let Some(boundary) = boundary {
+                for (j, m) in new.iter_mut().enumerate() {
+                    if !boundary.domain.contains(m.position) {
+                        let problem = frozen.problem(&particles[j]);
+                        let (end, fate) = walls::resolve(old[j], *m, problem, template, (0.0, h), boundary);
+                        *m = end;
+                        buffers.fates.push((j, fate));
+                    }
+                }
+            }
+            Ok(steps)
         };
         let chunks = active.div_ceil(CHUNK);
         if scratch.lanes.len() < chunks {
-            scratch.lanes.resize_with(chunks, Default::default);
+            // (Each chunk's fates hold up to its CHUNK parcels from the start.)
+            scratch
+                .lanes
+                .resize_with(chunks, || ChunkBuffers { lanes: Default::default(), fates: Vec::with_capacity(CHUNK) });
         }
         let new = &mut scratch.next[..active];
         let lanes = &mut scratch.lanes[..chunks];
@@ -125,8 +162,11 @@ impl Cloud {
         let mut steps: u64 = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
         let gone = &mut scratch.gone;
         gone.clear();
-        if let Some(boundary) = boundary {
-            gone.extend(scratch.next[..active].iter().map(|m| !boundary.domain.contains(m.position)));
+        gone.resize(active, false);
+        for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+            for &(j, fate) in &chunk.fates {
+                gone[k * CHUNK + j] = fate != Fate::Inside;
+            }
         }
         // The newcomers, integrated before anything is kept: at most as many as there can be free
         // slots once the parcels outside have left.
@@ -134,23 +174,26 @@ impl Cloud {
         scratch.newcomers.clear();
         if let Some((feed, schedule)) = &schedule {
             let free = (self.motion.len() - active + gone.iter().filter(|g| **g).count()) as u64;
-            for j in 0..schedule.count.min(free) {
-                let time = schedule.time(j);
-                let number = self.fed.fed + j;
-                let domain = boundary.map(|b| b.domain);
-                let (start, particle, weight) = feed.draw(number, time, fluid, a_f, domain, self.parcel_size);
-                let integrated = injection::integrate(&start, &frozen.problem(&particle), template, time, h);
-                match integrated {
-                    Ok((end, accepted)) => {
-                        steps += accepted;
-                        scratch.newcomers.push(injection::Newcomer { time, particle, weight, start, end });
-                    }
-                    Err(e) => {
-                        self.scratch = scratch;
-                        return Err((Failing::Injected(number), e));
-                    }
+            let (fed, parcel_size) = (self.fed.fed, self.parcel_size);
+            let arrive = |j: usize| {
+                let number = fed + j as u64;
+                injection::arrive(feed, number, schedule.time(j as u64), &frozen, template, boundary, parcel_size)
+                    .map_err(|e| (number, e))
+            };
+            let count = schedule.count.min(free) as usize;
+            let newcomers = &mut scratch.newcomers;
+            match pool {
+                Some(pool) if count > 1 => {
+                    pool.install(|| (0..count).into_par_iter().map(arrive).collect_into_vec(newcomers))
                 }
+                _ => newcomers.extend((0..count).map(arrive)),
             }
+            if let Some(&Err((number, ref e))) = scratch.newcomers.iter().find(|n| n.is_err()) {
+                let e = e.clone();
+                self.scratch = scratch;
+                return Err((Failing::Injected(number), e));
+            }
+            steps += scratch.newcomers.iter().map(|n| n.as_ref().map_or(0, |n| n.steps)).sum::<u64>();
         }
         // Nothing fails from here on.
         self.steps = steps;
@@ -158,19 +201,17 @@ impl Cloud {
         self.outflow_classes.fill(0.0);
         self.escaped.last_step = h;
         if let Some(boundary) = boundary {
-            let next = &mut scratch.next;
-            for s in 0..active {
-                if !gone[s] {
-                    continue;
+            // What the walls did, counted in slot order.
+            for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+                for &(j, fate) in &chunk.fates {
+                    let s = k * CHUNK + j;
+                    self.settle(self.grain(s), fate, boundary.domain, times);
                 }
-                let problem = frozen.problem(&self.particles[s]);
-                let start = self.motion[s];
-                gone[s] = !self.meet_walls(s, start, &mut next[s], problem, template, (0.0, h), boundary, times);
             }
         }
-        self.keep(&mut scratch);
-        if let Some((_, schedule)) = schedule {
-            self.welcome(&schedule, &scratch.newcomers, &frozen, template, boundary, times);
+        match schedule {
+            Some((_, schedule)) => self.refill(&mut scratch, chunks, &schedule, boundary.map(|b| b.domain), times),
+            None => self.keep(&mut scratch),
         }
         self.scratch = scratch;
         Ok(())
@@ -206,141 +247,123 @@ impl Cloud {
         self.active = gone.iter().filter(|g| !**g).count();
     }
 
-    /// Puts the step's newcomers into the free slots in the order they were fed, each meeting
-    /// the walls on the rest of its step; counts what did not fit as refused.
-    fn welcome(
+    /// A fed cloud's new order, in O(parcels that left or came) instead of a partition: the
+    /// new motion is swapped in (the free slots hold the same in both buffers), each slot a
+    /// parcel left is taken by the next newcomer in the order they were fed, or else by the last
+    /// parcel still in the cloud; newcomers left over go behind; what does not fit is refused. A
+    /// newcomer the walls took in its first step is counted and takes no slot.
+    fn refill(
         &mut self,
+        scratch: &mut Scratch,
+        chunks: usize,
         schedule: &injection::Schedule,
-        newcomers: &[injection::Newcomer],
-        frozen: &Frozen,
-        template: Integrator,
-        boundary: Option<Boundary>,
+        domain: Option<&CloudDomain>,
         (t, start): (f64, f64),
     ) {
+        std::mem::swap(&mut self.motion, &mut scratch.next);
         let capacity = self.motion.len();
-        let mut refused = schedule.count;
-        for n in newcomers {
-            if self.active == capacity {
-                break;
-            }
-            refused -= 1;
-            let s = self.active;
-            self.particles[s] = n.particle;
-            self.weight[s] = n.weight;
-            self.born[s] = t + n.time - start;
-            self.motion[s] = n.start;
-            self.fed.injected_mass += self.real_mass(s);
-            let mut end = n.end;
-            let inside = match boundary {
-                Some(b) if !b.domain.contains(end.position) => {
-                    let problem = frozen.problem(&n.particle).later(n.time);
-                    self.meet_walls(s, n.start, &mut end, problem, template, (n.time, frozen.h), b, (t, start))
-                }
-                _ => true,
-            };
-            self.motion[s] = end;
-            if inside {
-                self.active += 1;
+        let holes = &mut scratch.holes;
+        holes.clear();
+        for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+            holes.extend(chunk.fates.iter().filter(|(_, fate)| *fate != Fate::Inside).map(|&(j, _)| k * CHUNK + j));
+        }
+        // Those the walls took first (they need no slot), then the others into slots.
+        let newcomers = scratch.newcomers.iter().map(|n| n.as_ref().expect("no newcomer failed"));
+        let mut injected = 0;
+        for n in newcomers.clone().filter(|n| n.fate != Fate::Inside) {
+            let grain = Grain { particle: n.particle, weight: n.weight, born: t + n.time - start };
+            self.fed.injected_mass += self.mass_of(&grain);
+            self.settle(grain, n.fate, domain.expect("only walls take a newcomer"), (t, start));
+            injected += 1;
+        }
+        let mut arrivals = newcomers.filter(|n| n.fate == Fate::Inside);
+        let place = |cloud: &mut Cloud, s: usize, n: &injection::Newcomer| {
+            (cloud.particles[s], cloud.weight[s], cloud.born[s]) = (n.particle, n.weight, t + n.time - start);
+            cloud.motion[s] = n.end;
+            cloud.fed.injected_mass += cloud.real_mass(s);
+        };
+        let (mut front, mut back, mut end) = (0, holes.len(), self.active);
+        while front < back {
+            let hole = holes[front];
+            if let Some(n) = arrivals.next() {
+                place(self, hole, n);
+                injected += 1;
+                front += 1;
+            } else if holes[back - 1] == end - 1 {
+                // The last slot is a hole: it joins the free slots as it is.
+                scratch.next[end - 1] = self.motion[end - 1];
+                (back, end) = (back - 1, end - 1);
+            } else {
+                self.swap_slots(hole, end - 1);
+                scratch.next[end - 1] = self.motion[end - 1];
+                (front, end) = (front + 1, end - 1);
             }
         }
+        for n in arrivals {
+            if end == capacity {
+                break;
+            }
+            place(self, end, n);
+            injected += 1;
+            end += 1;
+        }
+        self.active = end;
+        let refused = schedule.count - injected;
         self.fed.refused_mass += refused as f64 * schedule.parcel_mass;
         self.fed.refused_last = refused;
         self.fed.fed += schedule.count;
         self.fed.pending = schedule.pending_after();
     }
 
-    /// What the walls do with the parcel in slot `s`, which was at `start` at time `begin` of
-    /// the step (`span` = (begin, h)) and ended it at `end`, outside the domain: located where it
-    /// reaches a face, it leaves (through an outlet or a `pass` face), stops on a `deposit` wall,
-    /// or bounces off a `reflect` wall and goes on to the step's end, bouncing again where it
-    /// must. `problem` is the parcel's, seen from `begin`. `end` becomes its motion at the step's
-    /// end, or where it left; returns whether it is still in the cloud.
-    #[allow(clippy::too_many_arguments)]
-    fn meet_walls(
-        &mut self,
-        s: usize,
-        mut start: Motion,
-        end: &mut Motion,
-        mut problem: Problem,
-        template: Integrator,
-        (mut begin, h): (f64, f64),
-        boundary: Boundary,
-        times: (f64, f64),
-    ) -> bool {
-        let domain = boundary.domain;
-        for bounce in 0.. {
-            let rest = h - begin;
-            let (time, face, mut at) = match crossing::locate(&start, end, &problem, template, rest, domain) {
-                Some(c) => (c.time, c.face, c.motion),
-                None => {
-                    let (time, face) = straight_crossing(&start, end, domain, rest);
-                    (time, face, *end)
-                }
-            };
-            let (c, wall) = (face.axis(), domain.wall(face));
-            match domain.walls[face.index()] {
-                WallLaw::Pass => {
-                    // It stays where and as it left.
-                    *end = at;
-                    self.record_escape(s, face, t_of(times, begin + time) - self.born[s], domain);
-                    return false;
-                }
-                WallLaw::Deposit => {
-                    at.position[c] = wall;
-                    at.velocity = [0.0; 3];
-                    *end = at;
-                    self.escaped.deposited[face.index()] += self.real_mass(s);
-                    return false;
-                }
-                WallLaw::Reflect => {
-                    at.position[c] = wall;
-                    for (k, v) in at.velocity.iter_mut().enumerate() {
-                        *v *= if k == c { -boundary.restitution } else { 1.0 - boundary.friction };
-                    }
-                    // Velocity Verlet's carried acceleration belongs to the velocity before the bounce.
-                    at.carried = [f64::NAN; 3];
-                    begin += time;
-                    // From the bounce on, the parcel sees the fluid velocity of that time.
-                    problem = problem.later(time);
-                    let rest = h - begin;
-                    if bounce >= MAX_BOUNCES || rest <= RESTING * h {
-                        // Bouncing ever lower against the wall (each bounce a shorter flight): it
-                        // rests on it for the rest of the step, without its normal velocity.
-                        at.velocity[c] = 0.0;
-                        *end = at;
-                        return true;
-                    }
-                    let mut integrator = at.integrator(template);
-                    let Ok((state, _)) = integrator.advance(&problem, &at.state(), rest) else {
-                        at.velocity[c] = 0.0;
-                        *end = at;
-                        return true;
-                    };
-                    let mut after = at;
-                    after.remember(&state, &integrator);
-                    *end = after;
-                    if domain.contains(after.position) {
-                        return true;
-                    }
-                    start = at;
-                }
+    /// Exchanges the parcels in slots `a` and `b`.
+    fn swap_slots(&mut self, a: usize, b: usize) {
+        self.motion.swap(a, b);
+        self.particles.swap(a, b);
+        self.weight.swap(a, b);
+        self.born.swap(a, b);
+        self.id.swap(a, b);
+        self.slot[self.id[a] as usize] = a as u32;
+        self.slot[self.id[b] as usize] = b as u32;
+    }
+
+    /// What the parcel in slot `s` is made of and when it came.
+    fn grain(&self, s: usize) -> Grain {
+        Grain { particle: self.particles[s], weight: self.weight[s], born: self.born[s] }
+    }
+
+    /// The mass of the real particles `grain` stands for \[kg\].
+    fn mass_of(&self, grain: &Grain) -> f64 {
+        let [radius, density] = grain.particle;
+        self.parcel_size * grain.weight * Particle { radius, density }.mass()
+    }
+
+    /// Counts what the walls did with `grain` (`fate`, in the step that began at `times.0` of a
+    /// run that began at `times.1`); returns whether it is still in the cloud.
+    fn settle(&mut self, grain: Grain, fate: Fate, domain: &CloudDomain, times: (f64, f64)) -> bool {
+        match fate {
+            Fate::Inside => true,
+            Fate::Left { face, time } => {
+                self.record_escape(&grain, face, t_of(times, time) - grain.born, domain);
+                false
+            }
+            Fate::Deposited(face) => {
+                self.escaped.deposited[face.index()] += self.mass_of(&grain);
+                false
             }
         }
-        unreachable!("every bounce returns or goes on")
     }
 
     /// The mass of the real particles the parcel in slot `s` stands for \[kg\].
     fn real_mass(&self, s: usize) -> f64 {
-        self.parcel_size * self.weight[s] * self.particle(s).mass()
+        self.mass_of(&self.grain(s))
     }
 
-    /// Counts the parcel in slot `s`, which left `domain` through `face` after `residence`
-    /// seconds in it.
-    fn record_escape(&mut self, s: usize, face: Face, residence: f64, domain: &CloudDomain) {
-        let mass = self.real_mass(s);
+    /// Counts `grain`, which left `domain` through `face` after `residence` seconds in it.
+    fn record_escape(&mut self, grain: &Grain, face: Face, residence: f64, domain: &CloudDomain) {
+        let mass = self.mass_of(grain);
         let classes = domain.class_count();
         if classes > 0 {
-            self.outflow_classes[face.index() * classes + domain.size_class(self.particles[s][0])] += mass;
+            self.outflow_classes[face.index() * classes + domain.size_class(grain.particle[0])] += mass;
         }
         let e = &mut self.escaped;
         e.count += 1;
@@ -357,39 +380,21 @@ fn t_of((t, start): (f64, f64), time: f64) -> f64 {
     t + time - start
 }
 
-/// Where the straight path from `start` to `end` (outside `domain`) first crosses a face, and
-/// after which part of the step of `h`: the fallback where a trial integration fails.
-fn straight_crossing(start: &Motion, end: &Motion, domain: &CloudDomain, h: f64) -> (f64, Face) {
-    let mut first: Option<(f64, Face)> = None;
-    for (c, (&b, &e)) in start.position.iter().zip(&end.position).enumerate() {
-        let crossing = if e < domain.min[c] {
-            Some(((domain.min[c] - b) / (e - b), Face::of(c, false)))
-        } else if e > domain.max[c] {
-            Some(((domain.max[c] - b) / (e - b), Face::of(c, true)))
-        } else {
-            None
-        };
-        if let Some((fraction, face)) = crossing
-            && first.is_none_or(|(f, _)| fraction < f)
-        {
-            first = Some((fraction, face));
-        }
-    }
-    let (fraction, face) = first.expect("a parcel outside the box is beyond one of its faces");
-    (fraction.clamp(0.0, 1.0) * h, face)
-}
-
 /// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
-struct Frozen<'a> {
-    fluid: &'a Fluid,
-    forces: &'a Forces,
-    a_f: Vec3,
-    h: f64,
+pub(super) struct Frozen<'a> {
+    /// The fluid at the step's start.
+    pub(super) fluid: &'a Fluid,
+    /// The forces acting.
+    pub(super) forces: &'a Forces,
+    /// The fluid's acceleration over the step.
+    pub(super) a_f: Vec3,
+    /// The step.
+    pub(super) h: f64,
 }
 
 impl Frozen<'_> {
     /// The one-particle problem of the parcel with radius and density `p`.
-    fn problem(&self, p: &[f64; 2]) -> Problem {
+    pub(super) fn problem(&self, p: &[f64; 2]) -> Problem {
         Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
     }
 }
