@@ -65,7 +65,12 @@ fn a_steady_feed_into_an_updraft_holds_its_mass_flow_times_the_rise_time_and_let
     let (u, height, radius, mass_flow, parcel) = (1.0, 1.0, 20e-6, 1e-3, 7.31e-7);
     let feed = format!("mass_flow = {mass_flow}\nparcel_mass = {parcel}");
     let outputs = "[outputs]\ncloud = [\"count\", \"mass\", \"escaped\", \"outlets\"]\n";
-    let mut i = instance(&fed_riser(u, height, 2000, radius, &feed, outputs));
+    let edges = [0.5, 1.0, 1.5];
+    let text = fed_riser(u, height, 2000, radius, &feed, outputs).replace(
+        "faces = [\"top\", \"bottom\"]\n",
+        &format!("faces = [\"top\", \"bottom\"]\nresidence_classes = {edges:?}\n"),
+    );
+    let mut i = instance(&text);
     assert_eq!(get(&mut i, "cloud.holdup"), 0.0, "the cloud starts empty");
     let case = Case::sand_in_air(radius);
     let rise = rise_time(&case, u, height);
@@ -94,8 +99,21 @@ fn a_steady_feed_into_an_updraft_holds_its_mass_flow_times_the_rise_time_and_let
     assert!((out_sum - mass_flow * 1.0).abs() <= 1.000001 * parcel, "outflow over the last second: {out_sum} kg");
     assert_eq!(get(&mut i, "cloud.escaped_mass.bottom"), 0.0);
     assert!(get(&mut i, "inlet.pending_mass") < parcel);
-    // The mean residence time of what left is the rise time.
+    // The mean residence time of what left is the rise time, and all of it is in the
+    // residence-time class that holds the rise time.
     assert!(rel(get(&mut i, "cloud.mean_residence_time"), rise) < 1e-8, "residence against {rise}");
+    assert!(rel(get(&mut i, "outlet.top.mean_residence_time"), rise) < 1e-8);
+    assert_eq!(get(&mut i, "outlet.bottom.mean_residence_time"), 0.0, "nothing left through the bottom");
+    let top = get(&mut i, "cloud.escaped_mass.top");
+    let class = edges.iter().filter(|&&e| e <= rise).count();
+    for k in 0..=edges.len() {
+        let mass = get(&mut i, &format!("outlet.top.residence_mass[{}]", k + 1));
+        if k == class {
+            assert!(rel(mass, top) < 1e-12, "class {}: {mass} of {top}", k + 1);
+        } else {
+            assert_eq!(mass, 0.0, "class {}", k + 1);
+        }
+    }
 }
 
 #[test]
@@ -399,6 +417,21 @@ fn bad_injections_are_refused_with_file_line_and_key() {
     );
     refused(&swap("initial = 0", "initial = 11"), "cloud.initial", "between 0 and");
     refused(&swap("restitution = 0.7", "restitution = 1.5"), "cloud.domain.restitution", "");
+    refused(
+        &swap("restitution = 0.7", "restitution = 0.7\nsize_classes = [2e-5, 1e-5]"),
+        "cloud.domain.size_classes",
+        "increasing order",
+    );
+    refused(
+        &swap("restitution = 0.7", "restitution = 0.7\nresidence_classes = []"),
+        "cloud.domain.residence_classes",
+        "1 to 64",
+    );
+    refused(
+        &swap("faces = [\"top\"]", "faces = []\nresidence_classes = [1.0]"),
+        "cloud.domain.residence_classes",
+        "list an outlet",
+    );
     // Without an injection, a cloud starts full.
     let unfed = base[..base.find("[cloud.injection]").unwrap()].to_string() + "[effects.gravity]\n";
     refused(&unfed, "cloud.initial", "only a [cloud.injection]");

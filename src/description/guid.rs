@@ -189,11 +189,13 @@ impl Canonical {
                 .filter(|f| d.walls[f.index()] != WallLaw::Pass)
                 .map(|f| format!("{}={}", f.name(), d.walls[f.index()].name()))
                 .collect();
-            // Size classes are one more entry of that list, their edges' bits in hex.
+            // Size and residence-time classes are entries of that list too, their edges' bits in hex.
             let mut entries = walls;
-            if !d.size_classes.is_empty() {
-                let bits: Vec<String> = d.size_classes.iter().map(|e| format!("{:016x}", e.to_bits())).collect();
-                entries.push(format!("size_classes={}", bits.join(",")));
+            for (key, edges) in [("size_classes", &d.size_classes), ("residence_classes", &d.residence_classes)] {
+                if !edges.is_empty() {
+                    let bits: Vec<String> = edges.iter().map(|e| format!("{:016x}", e.to_bits())).collect();
+                    entries.push(format!("{key}={}", bits.join(",")));
+                }
             }
             h.u64((d.faces.len() + entries.len()) as u64);
             for f in &d.faces {

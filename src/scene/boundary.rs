@@ -107,10 +107,18 @@ pub struct CloudDomain {
     /// The edges of the outflow's size classes, particle diameters in increasing order \[m\]
     /// (empty: none). K edges make K + 1 classes, the first below the first edge.
     pub size_classes: Vec<f64>,
+    /// The edges of the outflow's residence-time classes, in increasing order \[s\] (empty:
+    /// none), as `size_classes`.
+    pub residence_classes: Vec<f64>,
 }
 
-/// The most edges `size_classes` may list.
+/// The most edges `size_classes` or `residence_classes` may list.
 pub const MAX_SIZE_EDGES: usize = 64;
+
+/// The classes `edges` make: one more than the edges, none without.
+fn classes(edges: &[f64]) -> usize {
+    if edges.is_empty() { 0 } else { edges.len() + 1 }
+}
 
 impl CloudDomain {
     /// The size class (from 0) of a particle of `radius` \[m\]: the number of edges at or below
@@ -122,7 +130,17 @@ impl CloudDomain {
 
     /// The number of size classes (0 without edges).
     pub fn class_count(&self) -> usize {
-        if self.size_classes.is_empty() { 0 } else { self.size_classes.len() + 1 }
+        classes(&self.size_classes)
+    }
+
+    /// The residence-time class (from 0) of `residence` \[s\].
+    pub fn residence_class(&self, residence: f64) -> usize {
+        self.residence_classes.partition_point(|&edge| edge <= residence)
+    }
+
+    /// The number of residence-time classes (0 without edges).
+    pub fn residence_class_count(&self) -> usize {
+        classes(&self.residence_classes)
     }
 
     /// The faces whose wall law is [`WallLaw::Deposit`], in [`Face::ALL`] order.
@@ -166,6 +184,8 @@ pub struct DomainSection {
     pub friction: Option<Spanned<f64>>,
     /// The outflow's size classes: diameter edges \[m\], increasing.
     pub size_classes: Option<Spanned<Vec<f64>>>,
+    /// The outflow's residence-time classes: edges \[s\], increasing.
+    pub residence_classes: Option<Spanned<Vec<f64>>>,
 }
 
 /// Reads `[cloud.domain]`, checking the parcels' start positions with `inside`.
@@ -245,40 +265,37 @@ pub(super) fn domain(
             } else {
                 None
             };
-            let size_classes = match d.size_classes {
-                None => Vec::new(),
-                Some(edges) => {
-                    let span = edges.span();
-                    let edges = edges.into_inner();
-                    let key = "cloud.domain.size_classes";
-                    if edges.is_empty() || edges.len() > MAX_SIZE_EDGES {
-                        return Err(source.error(
-                            Some(span),
-                            key,
-                            format!("{key} lists 1 to {MAX_SIZE_EDGES} diameters [m], not {}", edges.len()),
-                        ));
-                    }
-                    let increasing = edges.windows(2).all(|w| w[0] < w[1]);
-                    if !(edges.iter().all(|e| e.is_finite() && *e > 0.0) && increasing) {
-                        return Err(source.error(
-                            Some(span),
-                            key,
-                            format!("{key} must be finite diameters > 0 [m] in increasing order"),
-                        ));
-                    }
-                    if faces.is_empty() {
-                        return Err(source.error(
-                            Some(span),
-                            key,
-                            format!("{key} sorts the outflow of cloud.domain.faces: list an outlet there"),
-                        ));
-                    }
-                    edges
-                }
-            };
-            let domain = CloudDomain { min, max, faces, walls, reflection, size_classes };
+            let size_classes = edges(source, d.size_classes, "cloud.domain.size_classes", "diameters", "m", &faces)?;
+            let residence_classes =
+                edges(source, d.residence_classes, "cloud.domain.residence_classes", "times", "s", &faces)?;
+            let domain = CloudDomain { min, max, faces, walls, reflection, size_classes, residence_classes };
             inside(&domain, span)?;
             Some(domain)
         }
     })
+}
+
+/// Reads the class edges `key` (of `what` in `unit`), which sort what leaves through `faces`.
+fn edges(
+    source: &Source,
+    raw: Option<Spanned<Vec<f64>>>,
+    key: &str,
+    what: &str,
+    unit: &str,
+    faces: &[Face],
+) -> Result<Vec<f64>, SceneError> {
+    let Some(edges) = raw else { return Ok(Vec::new()) };
+    let span = edges.span();
+    let edges = edges.into_inner();
+    let error = |message: String| source.error(Some(span.clone()), key, message);
+    if edges.is_empty() || edges.len() > MAX_SIZE_EDGES {
+        return Err(error(format!("{key} lists 1 to {MAX_SIZE_EDGES} {what} [{unit}], not {}", edges.len())));
+    }
+    if !(edges.iter().all(|e| e.is_finite() && *e > 0.0) && edges.windows(2).all(|w| w[0] < w[1])) {
+        return Err(error(format!("{key} must be finite {what} > 0 [{unit}] in increasing order")));
+    }
+    if faces.is_empty() {
+        return Err(error(format!("{key} sorts the outflow of cloud.domain.faces: list an outlet there")));
+    }
+    Ok(edges)
 }

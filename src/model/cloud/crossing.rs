@@ -174,6 +174,7 @@ mod tests {
             walls: [crate::scene::WallLaw::Pass; 6],
             reflection: None,
             size_classes: vec![],
+            residence_classes: vec![],
         };
         let v0 = 1.0;
         let start = motion([0.0; 3], [v0, 0.0, 0.0]);
@@ -208,6 +209,7 @@ mod tests {
             walls: [crate::scene::WallLaw::Pass; 6],
             reflection: None,
             size_classes: vec![],
+            residence_classes: vec![],
         };
         let start = motion([0.0; 3], [10.0, 0.0, 1.0]);
         let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);

@@ -152,9 +152,17 @@ pub struct Escaped {
     pub last_step: f64,
     /// Mass deposited on each wall, in [`Face::ALL`] order \[kg\] (counted here, not in `mass`).
     pub deposited: [f64; 6],
+    /// Σ mass × residence time by face, in [`Face::ALL`] order \[kg·s\].
+    pub mass_time_through: [f64; 6],
 }
 
 impl Escaped {
+    /// The mass-weighted mean residence time of what left through `face` \[s\] (0 before any).
+    pub fn mean_residence_time(&self, face: Face) -> f64 {
+        let mass = self.through[face.index()];
+        if mass > 0.0 { self.mass_time_through[face.index()] / mass } else { 0.0 }
+    }
+
     /// The mass flow out through `face` over the last step \[kg/s\] (0 before the first).
     pub fn mass_flow(&self, face: Face) -> f64 {
         if self.last_step > 0.0 { self.last_through[face.index()] / self.last_step } else { 0.0 }
@@ -190,6 +198,9 @@ pub struct Cloud {
     /// The mass that left during the last step by face and size class, `face·classes + class`
     /// in [`Face::ALL`] order \[kg\] (empty without size classes).
     pub outflow_classes: Vec<f64>,
+    /// The mass that left by face and residence-time class, `face·classes + class` in
+    /// [`Face::ALL`] order \[kg\] (empty without residence-time classes).
+    pub residence_classes: Vec<f64>,
     /// Internal steps of the last communication step, summed over the parcels.
     pub steps: u64,
     /// Where a step computes the new motion (kept between steps so that none allocates).
@@ -296,6 +307,7 @@ impl Cloud {
             escaped: Escaped::default(),
             fed: Fed::default(),
             outflow_classes: vec![0.0; 6 * scene.domain.as_ref().map_or(0, CloudDomain::class_count)],
+            residence_classes: vec![0.0; 6 * scene.domain.as_ref().map_or(0, CloudDomain::residence_class_count)],
             steps: 0,
             scratch: Scratch::default(),
         })
@@ -347,7 +359,9 @@ impl Cloud {
         let sums = [e.mass, e.mass_time, f.injected_mass, f.refused_mass, f.pending]
             .into_iter()
             .chain(e.through)
-            .chain(self.outflow_classes.iter().copied());
+            .chain(e.mass_time_through)
+            .chain(self.outflow_classes.iter().copied())
+            .chain(self.residence_classes.iter().copied());
         if !(self.parcel_size.is_finite() && self.parcel_size > 0.0)
             || sums.into_iter().any(|x| !(x.is_finite() && x >= 0.0))
         {
@@ -379,6 +393,11 @@ impl Cloud {
         let classes = self.outflow_classes.len() / 6;
         let e = &self.escaped;
         if e.last_step > 0.0 { self.outflow_classes[face.index() * classes + class] / e.last_step } else { 0.0 }
+    }
+
+    /// The mass that left through `face` in residence-time class `class` (from 0) \[kg\].
+    pub fn residence_mass(&self, face: Face, class: usize) -> f64 {
+        self.residence_classes[face.index() * (self.residence_classes.len() / 6) + class]
     }
 
     /// The motion of parcel `i` (from 0).

@@ -365,12 +365,17 @@ impl Cloud {
         if classes > 0 {
             self.outflow_classes[face.index() * classes + domain.size_class(grain.particle[0])] += mass;
         }
+        let classes = domain.residence_class_count();
+        if classes > 0 {
+            self.residence_classes[face.index() * classes + domain.residence_class(residence)] += mass;
+        }
         let e = &mut self.escaped;
         e.count += 1;
         e.mass += mass;
         e.through[face.index()] += mass;
         e.last_through[face.index()] += mass;
         e.mass_time += mass * residence;
+        e.mass_time_through[face.index()] += mass * residence;
     }
 }
 

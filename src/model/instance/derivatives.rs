@@ -183,6 +183,8 @@ impl Instance {
             | Computed::OutletMassFlow(_)
             | Computed::Deposited(_)
             | Computed::OutletClassFlow(_)
+            | Computed::OutletResidence(_)
+            | Computed::OutletResidenceMass(_)
             | Computed::InletInjectedMass
             | Computed::InletRefusedMass
             | Computed::InletPendingMass

@@ -122,6 +122,8 @@ impl Instance {
             Computed::Deposited(face) => cloud.escaped.deposited[face.index()],
             Computed::EscapedThrough(face) => cloud.escaped.through[face.index()],
             Computed::OutletClassFlow(face) => cloud.class_flow(face, c),
+            Computed::OutletResidence(face) => cloud.escaped.mean_residence_time(face),
+            Computed::OutletResidenceMass(face) => cloud.residence_mass(face, c),
             Computed::InletInjectedMass => cloud.fed.injected_mass,
             Computed::InletRefusedMass => cloud.fed.refused_mass,
             Computed::InletPendingMass => cloud.fed.pending,

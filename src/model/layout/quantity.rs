@@ -239,6 +239,36 @@ quantities! {
     /// Output, per size class (the component is the class): mass flow out through the top face
     /// over the last step \[kg/s\].
     OutletClassTop: 1, Some(Computed::OutletClassFlow(Face::Top));
+    /// Output: mass-weighted mean residence time of the mass that left through the west face \[s\].
+    OutletResidenceWest: 1, Some(Computed::OutletResidence(Face::West));
+    /// Output: mass-weighted mean residence time of the mass that left through the east face \[s\].
+    OutletResidenceEast: 1, Some(Computed::OutletResidence(Face::East));
+    /// Output: mass-weighted mean residence time of the mass that left through the south face \[s\].
+    OutletResidenceSouth: 1, Some(Computed::OutletResidence(Face::South));
+    /// Output: mass-weighted mean residence time of the mass that left through the north face \[s\].
+    OutletResidenceNorth: 1, Some(Computed::OutletResidence(Face::North));
+    /// Output: mass-weighted mean residence time of the mass that left through the bottom face \[s\].
+    OutletResidenceBottom: 1, Some(Computed::OutletResidence(Face::Bottom));
+    /// Output: mass-weighted mean residence time of the mass that left through the top face \[s\].
+    OutletResidenceTop: 1, Some(Computed::OutletResidence(Face::Top));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// west face \[kg\].
+    OutletResidenceMassWest: 1, Some(Computed::OutletResidenceMass(Face::West));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// east face \[kg\].
+    OutletResidenceMassEast: 1, Some(Computed::OutletResidenceMass(Face::East));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// south face \[kg\].
+    OutletResidenceMassSouth: 1, Some(Computed::OutletResidenceMass(Face::South));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// north face \[kg\].
+    OutletResidenceMassNorth: 1, Some(Computed::OutletResidenceMass(Face::North));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// bottom face \[kg\].
+    OutletResidenceMassBottom: 1, Some(Computed::OutletResidenceMass(Face::Bottom));
+    /// Output, per residence-time class (the component is the class): mass that left through the
+    /// top face \[kg\].
+    OutletResidenceMassTop: 1, Some(Computed::OutletResidenceMass(Face::Top));
 }
 
 /// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
@@ -301,6 +331,11 @@ pub enum Computed {
     InletPendingMass,
     /// The `OutletClass*` quantities: one face's outflow over the last step in one size class.
     OutletClassFlow(Face),
+    /// The `OutletResidence*` quantities: the mean residence time of what left through one face.
+    OutletResidence(Face),
+    /// The `OutletResidenceMass*` quantities: what left through one face in one residence-time
+    /// class.
+    OutletResidenceMass(Face),
 }
 
 impl Quantity {
@@ -343,6 +378,30 @@ impl Quantity {
             Face::North => Quantity::OutletClassNorth,
             Face::Bottom => Quantity::OutletClassBottom,
             Face::Top => Quantity::OutletClassTop,
+        }
+    }
+
+    /// The mean residence time output of `face`.
+    pub const fn outlet_residence(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::OutletResidenceWest,
+            Face::East => Quantity::OutletResidenceEast,
+            Face::South => Quantity::OutletResidenceSouth,
+            Face::North => Quantity::OutletResidenceNorth,
+            Face::Bottom => Quantity::OutletResidenceBottom,
+            Face::Top => Quantity::OutletResidenceTop,
+        }
+    }
+
+    /// The per-residence-class mass output of `face`.
+    pub const fn outlet_residence_mass(face: Face) -> Quantity {
+        match face {
+            Face::West => Quantity::OutletResidenceMassWest,
+            Face::East => Quantity::OutletResidenceMassEast,
+            Face::South => Quantity::OutletResidenceMassSouth,
+            Face::North => Quantity::OutletResidenceMassNorth,
+            Face::Bottom => Quantity::OutletResidenceMassBottom,
+            Face::Top => Quantity::OutletResidenceMassTop,
         }
     }
 

@@ -348,8 +348,22 @@ pub(super) fn declare_cloud_outputs(
                 .domain(Domain::NonNegative),
                 &motion,
             ))?;
+            b.declare(with(
+                Declaration::new(
+                    Quantity::outlet_residence(face),
+                    format!("outlet.{}.mean_residence_time", face.name()),
+                    Output,
+                    format!(
+                        "Mass-weighted mean time the mass that left through cloud.domain's {} face spent in the \
+                         domain, from its start or its injection (0 before any left)",
+                        face.name()
+                    ),
+                )
+                .unit(Unit::Second)
+                .domain(Domain::NonNegative),
+                &motion,
+            ))?;
             if domain.class_count() > 0 {
-                let edges = &domain.size_classes;
                 let d = Declaration::new(
                     Quantity::outlet_class_flow(face),
                     format!("outlet.{}.mass_flow", face.name()),
@@ -361,16 +375,23 @@ pub(super) fn declare_cloud_outputs(
                 )
                 .unit(Unit::KilogramPerSecond)
                 .domain(Domain::NonNegative);
+                let edges = &domain.size_classes;
                 b.declare_classes(with(d, &motion), domain.class_count(), |k| {
-                    let metres = |x: f64| format!("{} m", Decimal(x));
-                    match (k.checked_sub(2).map(|i| edges[i]), edges.get(k - 1)) {
-                        (None, Some(&hi)) => format!("in size class {k}: diameters below {}", metres(hi)),
-                        (Some(lo), Some(&hi)) => {
-                            format!("in size class {k}: diameters from {} to below {}", metres(lo), metres(hi))
-                        }
-                        (Some(lo), None) => format!("in size class {k}: diameters from {} up", metres(lo)),
-                        (None, None) => unreachable!("a class has an edge"),
-                    }
+                    format!("in size class {k}: diameters {}", class_range(edges, k, "m"))
+                })?;
+            }
+            if domain.residence_class_count() > 0 {
+                let d = Declaration::new(
+                    Quantity::outlet_residence_mass(face),
+                    format!("outlet.{}.residence_mass", face.name()),
+                    Output,
+                    format!("Mass of real particles that have left through cloud.domain's {} face", face.name()),
+                )
+                .unit(Unit::Kilogram)
+                .domain(Domain::NonNegative);
+                let edges = &domain.residence_classes;
+                b.declare_classes(with(d, &motion), domain.residence_class_count(), |k| {
+                    format!("in residence-time class {k}: after {} in the domain", class_range(edges, k, "s"))
                 })?;
             }
         }
@@ -515,4 +536,16 @@ pub(super) fn declare_cloud_controls(b: &mut Builder, cloud: &CloudScene) -> Res
         )?;
     }
     Ok(())
+}
+
+/// Class `k`'s (from 1) range of the classes `edges` make, in `unit`: below the first edge, from
+/// one edge to below the next, or from the last up.
+fn class_range(edges: &[f64], k: usize, unit: &str) -> String {
+    let value = |x: f64| format!("{} {unit}", Decimal(x));
+    match (k.checked_sub(2).map(|i| edges[i]), edges.get(k - 1)) {
+        (None, Some(&hi)) => format!("below {}", value(hi)),
+        (Some(lo), Some(&hi)) => format!("from {} to below {}", value(lo), value(hi)),
+        (Some(lo), None) => format!("from {} up", value(lo)),
+        (None, None) => unreachable!("a class has an edge"),
+    }
 }
