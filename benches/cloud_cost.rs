@@ -567,7 +567,7 @@ fn model_rows(sizes: &[usize], options: Options) {
     println!();
     println!(
         "Model memory per parcel: motion {motion} B (position, velocity, next step, carried force) twice (the step's \
-         second buffer), radius and density 16 B, slot and parcel index 8 B: {} B.",
-        2 * motion + 16 + 8
+         second buffer), radius and density 16 B, weight and entry time 16 B, slot and parcel index 8 B: {} B.",
+        2 * motion + 16 + 16 + 8
     );
 }

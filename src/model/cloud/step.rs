@@ -90,13 +90,17 @@ impl Cloud {
         let mut scratch = std::mem::take(&mut self.scratch);
         if scratch.next.len() != self.motion.len() {
             scratch.next.clone_from(&self.motion);
-            // A fed cloud grows and shrinks: the partition's buffers hold every slot from the start.
+            // The new order's buffers hold every slot from the start (a fed cloud grows and
+            // shrinks): a fed cloud's list of holes, or the others' stable partition.
             let capacity = self.motion.len();
             scratch.gone.reserve(capacity);
-            scratch.order.reserve(capacity);
-            scratch.particles.reserve(capacity);
-            scratch.ids.reserve(capacity);
-            scratch.holes.reserve(capacity);
+            if feed.is_some() {
+                scratch.holes.reserve(capacity);
+            } else {
+                scratch.order.reserve(capacity);
+                scratch.particles.reserve(capacity);
+                scratch.ids.reserve(capacity);
+            }
         }
         let particles = &self.particles[..active];
         let old = &self.motion[..active];
