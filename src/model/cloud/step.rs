@@ -11,7 +11,7 @@ use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
 
 use super::walls::{self, Fate};
-use super::{CHUNK, Cloud, Failing, Motion, Step, injection};
+use super::{Boundary, CHUNK, Cloud, Failing, Feed, Motion, Step, injection};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -28,7 +28,7 @@ pub(super) struct Scratch {
     /// Whether the parcel in each slot left the domain in this step.
     gone: Vec<bool>,
     /// Each chunk's working memory (chunks run in parallel).
-    lanes: Vec<ChunkBuffers>,
+    chunk_buffers: Vec<ChunkBuffers>,
     /// The slots in their new order, and the particles (with weight and birth) and ids in it
     /// (the stable partition).
     order: Vec<usize>,
@@ -49,6 +49,15 @@ struct Grain {
     weight: f64,
     /// When it entered, after the run's start \[s\].
     born: f64,
+}
+
+/// What a step's newcomers are drawn and integrated from.
+struct Arrivals<'a> {
+    feed: &'a Feed<'a>,
+    schedule: &'a injection::Schedule,
+    frozen: &'a Frozen<'a>,
+    template: Integrator,
+    boundary: Option<Boundary<'a>>,
 }
 
 /// One chunk's working memory.
@@ -133,21 +142,21 @@ impl Cloud {
             Ok(steps)
         };
         let chunks = active.div_ceil(CHUNK);
-        if scratch.lanes.len() < chunks {
+        if scratch.chunk_buffers.len() < chunks {
             // (Each chunk's fates hold up to its CHUNK parcels from the start.)
             scratch
-                .lanes
+                .chunk_buffers
                 .resize_with(chunks, || ChunkBuffers { lanes: Default::default(), fates: Vec::with_capacity(CHUNK) });
         }
         let new = &mut scratch.next[..active];
-        let lanes = &mut scratch.lanes[..chunks];
+        let buffers = &mut scratch.chunk_buffers[..chunks];
         let results = &mut scratch.results;
         match pool {
             Some(pool) => pool.install(|| {
                 new.par_chunks_mut(CHUNK)
                     .zip(old.par_chunks(CHUNK))
                     .zip(particles.par_chunks(CHUNK))
-                    .zip(lanes.par_iter_mut())
+                    .zip(buffers.par_iter_mut())
                     .enumerate()
                     .map(chunk_step)
                     .collect_into_vec(results)
@@ -155,7 +164,7 @@ impl Cloud {
             _ => {
                 results.clear();
                 let chunks = new.chunks_mut(CHUNK).zip(old.chunks(CHUNK)).zip(particles.chunks(CHUNK));
-                results.extend(chunks.zip(lanes.iter_mut()).enumerate().map(chunk_step));
+                results.extend(chunks.zip(buffers.iter_mut()).enumerate().map(chunk_step));
             }
         }
         let failed = scratch.results.iter().find_map(|r| r.as_ref().err().cloned());
@@ -167,7 +176,7 @@ impl Cloud {
         let gone = &mut scratch.gone;
         gone.clear();
         gone.resize(active, false);
-        for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+        for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
             for &(j, fate) in &chunk.fates {
                 gone[k * CHUNK + j] = fate != Fate::Inside;
             }
@@ -175,29 +184,16 @@ impl Cloud {
         // The newcomers, integrated before anything is kept: at most as many as there can be free
         // slots once the parcels outside have left.
         let schedule = feed.map(|f| (f, injection::Schedule::of(&f, &self.fed, h)));
-        scratch.newcomers.clear();
         if let Some((feed, schedule)) = &schedule {
             let free = (self.motion.len() - active + gone.iter().filter(|g| **g).count()) as u64;
-            let (fed, parcel_size) = (self.fed.fed, self.parcel_size);
-            let arrive = |j: usize| {
-                let number = fed + j as u64;
-                injection::arrive(feed, number, schedule.time(j as u64), &frozen, template, boundary, parcel_size)
-                    .map_err(|e| (number, e))
-            };
-            let count = schedule.count.min(free) as usize;
-            let newcomers = &mut scratch.newcomers;
-            match pool {
-                Some(pool) if count > 1 => {
-                    pool.install(|| (0..count).into_par_iter().map(arrive).collect_into_vec(newcomers))
+            let arrivals = Arrivals { feed, schedule, frozen: &frozen, template, boundary };
+            match self.arrive(&arrivals, free, pool, &mut scratch.newcomers) {
+                Ok(accepted) => steps += accepted,
+                Err(e) => {
+                    self.scratch = scratch;
+                    return Err(e);
                 }
-                _ => newcomers.extend((0..count).map(arrive)),
             }
-            if let Some(&Err((number, ref e))) = scratch.newcomers.iter().find(|n| n.is_err()) {
-                let e = e.clone();
-                self.scratch = scratch;
-                return Err((Failing::Injected(number), e));
-            }
-            steps += scratch.newcomers.iter().map(|n| n.as_ref().map_or(0, |n| n.steps)).sum::<u64>();
         }
         // Nothing fails from here on.
         self.steps = steps;
@@ -206,7 +202,7 @@ impl Cloud {
         self.escaped.last_step = h;
         if let Some(boundary) = boundary {
             // What the walls did, counted in slot order.
-            for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+            for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
                 for &(j, fate) in &chunk.fates {
                     let s = k * CHUNK + j;
                     self.settle(self.grain(s), fate, boundary.domain, times);
@@ -219,6 +215,34 @@ impl Cloud {
         }
         self.scratch = scratch;
         Ok(())
+    }
+
+    /// The step's newcomers (at most `free`), drawn and integrated into `newcomers` (on `pool`
+    /// if there is one); their internal steps, or the first failing one's error.
+    fn arrive(
+        &self,
+        a: &Arrivals,
+        free: u64,
+        pool: Option<&ThreadPool>,
+        newcomers: &mut Vec<Result<injection::Newcomer, (u64, SolveError)>>,
+    ) -> Result<u64, (Failing, SolveError)> {
+        let (fed, parcel_size) = (self.fed.fed, self.parcel_size);
+        let one = |j: usize| {
+            let number = fed + j as u64;
+            let time = a.schedule.time(j as u64);
+            injection::arrive(a.feed, number, time, a.frozen, a.template, a.boundary, parcel_size)
+                .map_err(|e| (number, e))
+        };
+        let count = a.schedule.count.min(free) as usize;
+        newcomers.clear();
+        match pool {
+            Some(pool) if count > 1 => pool.install(|| (0..count).into_par_iter().map(one).collect_into_vec(newcomers)),
+            _ => newcomers.extend((0..count).map(one)),
+        }
+        if let Some(Err((number, e))) = newcomers.iter().find(|n| n.is_err()) {
+            return Err((Failing::Injected(*number), e.clone()));
+        }
+        Ok(newcomers.iter().map(|n| n.as_ref().map_or(0, |n| n.steps)).sum())
     }
 
     /// Keeps the step's new motion: the parcels still in the cloud keep their order (a stable
@@ -268,7 +292,7 @@ impl Cloud {
         let capacity = self.motion.len();
         let holes = &mut scratch.holes;
         holes.clear();
-        for (k, chunk) in scratch.lanes[..chunks].iter().enumerate() {
+        for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
             holes.extend(chunk.fates.iter().filter(|(_, fate)| *fate != Fate::Inside).map(|&(j, _)| k * CHUNK + j));
         }
         // Those the walls took first (they need no slot), then the others into slots.
