@@ -205,4 +205,16 @@ fn on_its_own_threads() {
     assert!(counts.iter().all(|&c| c == 0), "our allocations per doStep on a pool {counts:?}; the first:\n{first}");
     // Far fewer than one a step: a block serves 63 jobs.
     assert!(queue <= steps as u64 / 10, "rayon's queue allocated {queue} times in {steps} doSteps");
+    // Fed, on the pool: the newcomers are drawn and integrated there too.
+    // (Two newcomers a step, so that they arrive on the pool; fewer than leave, so that the cloud
+    // does not grow: a cloud that grows into new chunks allocates their buffers, once.)
+    let text =
+        fed(4000, "method = \"exponential_euler\"\nstep = 0.0005\n").replace("mass_flow = 2e-6", "mass_flow = 4e-6");
+    let (counts, _, left) = allocations_per_step(&text, 2, 10, 50);
+    assert!(left > 0, "fed on a pool: no parcel left while counting");
+    let first = FIRST_OURS.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    assert!(
+        counts.iter().all(|&c| c == 0),
+        "fed, our allocations per doStep on a pool {counts:?}; the first:\n{first}"
+    );
 }
