@@ -11,8 +11,8 @@ use std::ops::Range;
 use toml::Spanned;
 
 use super::boundary::{CloudDomain, Face};
-use super::cloud::Reader;
-use super::{Located, ScalarSpec, SceneError, VectorSpec};
+use super::forms::{Reader, ScalarSpec, VectorSpec};
+use super::{Located, SceneError};
 
 /// How much real mass one injected parcel stands for.
 #[derive(Clone, Debug, PartialEq)]

@@ -15,6 +15,7 @@ pub mod cloud;
 mod domain;
 pub mod effects;
 mod error;
+pub mod forms;
 pub mod injection;
 pub mod sampling;
 pub mod schema;
@@ -22,11 +23,12 @@ pub mod schema;
 use std::ops::Range;
 
 pub use boundary::{CloudDomain, Face, WallLaw};
-pub use cloud::{CloudScene, ScalarSpec, VectorSpec};
+pub use cloud::CloudScene;
 pub use domain::Domain;
 pub use effects::{DeclaredEffect, Effects};
 pub use error::SceneError;
 use error::Source;
+pub use forms::{ScalarSpec, VectorSpec};
 pub use injection::{InjectionPlace, InjectionScene, InjectionVelocity, ParcelRate};
 
 use crate::solver::MethodKind;

@@ -20,9 +20,8 @@ use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity};
 use crate::solver::{Integrator, Method, SolveError};
 
-use super::step::Frozen;
 use super::walls::{self, Fate};
-use super::{Boundary, Motion, scalar};
+use super::{Boundary, Frozen, Motion, scalar};
 
 /// The injection as the instance's values set it now.
 #[derive(Clone, Copy, Debug)]

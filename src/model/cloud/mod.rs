@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
-use crate::solver::{Integrator, State};
+use crate::solver::{Integrator, Problem, State};
 use step::Scratch;
 
 pub use injection::{Fed, Feed};
@@ -74,6 +74,25 @@ pub struct Step<'a> {
     pub feed: Option<Feed<'a>>,
     /// (The step's start, the run's start) \[s\].
     pub times: (f64, f64),
+}
+
+/// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
+pub(super) struct Frozen<'a> {
+    /// The fluid at the step's start.
+    pub(super) fluid: &'a Fluid,
+    /// The forces acting.
+    pub(super) forces: &'a Forces,
+    /// The fluid's acceleration over the step.
+    pub(super) a_f: Vec3,
+    /// The step.
+    pub(super) h: f64,
+}
+
+impl Frozen<'_> {
+    /// The one-particle problem of the parcel with radius and density `p`.
+    pub(super) fn problem(&self, p: &[f64; 2]) -> Problem {
+        Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
+    }
 }
 
 /// The parcel whose integration failed a step.

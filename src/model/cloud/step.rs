@@ -5,13 +5,13 @@
 use rayon::ThreadPool;
 use rayon::prelude::*;
 
-use crate::physics::{Fluid, Forces, Particle, Vec3};
+use crate::physics::Particle;
 use crate::scene::{CloudDomain, Face};
 use crate::solver::batch::{self, BatchProblem, BatchState};
-use crate::solver::{FixedStep, Integrator, Method, Problem, Scheme, SolveError};
+use crate::solver::{FixedStep, Integrator, Method, Scheme, SolveError};
 
 use super::walls::{self, Fate};
-use super::{Boundary, CHUNK, Cloud, Failing, Feed, Motion, Step, injection};
+use super::{Boundary, CHUNK, Cloud, Failing, Feed, Frozen, Motion, Step, injection};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -411,25 +411,6 @@ impl Cloud {
 /// at `t` (`times` = (t, start of the run)).
 fn t_of((t, start): (f64, f64), time: f64) -> f64 {
     t + time - start
-}
-
-/// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
-pub(super) struct Frozen<'a> {
-    /// The fluid at the step's start.
-    pub(super) fluid: &'a Fluid,
-    /// The forces acting.
-    pub(super) forces: &'a Forces,
-    /// The fluid's acceleration over the step.
-    pub(super) a_f: Vec3,
-    /// The step.
-    pub(super) h: f64,
-}
-
-impl Frozen<'_> {
-    /// The one-particle problem of the parcel with radius and density `p`.
-    pub(super) fn problem(&self, p: &[f64; 2]) -> Problem {
-        Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
-    }
 }
 
 /// Advances the parcels of one chunk, each by its own copy of `template`; returns their internal
