@@ -9,9 +9,10 @@
 //! integrator, under the fluid velocity it has at τ; it may meet the walls in the rest of the
 //! step like any other.
 //!
-//! A step first integrates the parcels it will inject into its scratch (so that a failing
-//! integration changes nothing), then, once the cloud's own parcels have moved and left, puts
-//! them into the free slots in time order; what does not fit is refused and counted.
+//! A step first integrates the parcels it will inject into its scratch, on the pool (so that a
+//! failing integration changes nothing), then, once the cloud's own parcels have moved and left,
+//! puts them in time order into the slots those left and then into the free ones
+//! (`Cloud::refill`); what does not fit is refused and counted.
 
 use serde::{Deserialize, Serialize};
 

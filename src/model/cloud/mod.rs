@@ -12,8 +12,9 @@
 //!
 //! A parcel that leaves the scene's domain is moved behind the active ones (a stable partition:
 //! the active ones keep their order) and costs nothing more; what left is counted by face. The
-//! slots behind the active ones are free: a scene with an injection fills them again, in
-//! `injection.rs`.
+//! slots behind the active ones are free: a scene with an injection fills them again
+//! (`injection.rs`), and there the slot a parcel leaves goes straight to a newcomer, or else to
+//! the last parcel in the cloud, so that a fed step costs what came and went, not a partition.
 
 mod crossing;
 mod injection;
