@@ -54,23 +54,42 @@ fn rate_beyond(face: Face, m: &Motion) -> f64 {
     if face.is_high() { v } else { -v }
 }
 
-/// The root in (0, 1) of the cubic Hermite interpolant with values `g0` ≤ 0 and `g1` > 0 and
-/// slopes `d0` and `d1` (per unit of the interval) at its ends, by bisection on the polynomial
-/// (no integration); `None` where the interpolant does not change sign as the values do.
+/// A root in (0, 1) of the cubic Hermite interpolant with values `g0` ≤ 0 and `g1` > 0 and
+/// slopes `d0` and `d1` (per unit of the interval) at its ends, by Newton's method on the
+/// polynomial kept inside a bracket of a sign change (a bisection where Newton would leave it; no
+/// integration); `None` where the interpolant does not change sign as the values do. A handful of
+/// evaluations where bisection to the same width took sixty.
 fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> Option<f64> {
     let p = |u: f64| {
         let (u2, u3) = (u * u, u * u * u);
         (2.0 * u3 - 3.0 * u2 + 1.0) * g0 + (u3 - 2.0 * u2 + u) * d0 + (-2.0 * u3 + 3.0 * u2) * g1 + (u3 - u2) * d1
     };
+    let slope = |u: f64| {
+        let u2 = u * u;
+        (6.0 * u2 - 6.0 * u) * (g0 - g1) + (3.0 * u2 - 4.0 * u + 1.0) * d0 + (3.0 * u2 - 2.0 * u) * d1
+    };
     if !(g0 <= 0.0 && g1 > 0.0 && d0.is_finite() && d1.is_finite()) {
         return None;
     }
+    // From the secant's root; the bracket [a, b] keeps p(a) ≤ 0 < p(b).
     let (mut a, mut b) = (0.0, 1.0);
+    let mut u = g0 / (g0 - g1);
     for _ in 0..60 {
-        let m = 0.5 * (a + b);
-        if p(m) > 0.0 { b = m } else { a = m }
+        let value = p(u);
+        if value > 0.0 {
+            b = u
+        } else {
+            a = u
+        }
+        let newton = u - value / slope(u);
+        let next = if newton > a && newton < b { newton } else { 0.5 * (a + b) };
+        let converged = (next - u).abs() <= 1e-15 || b - a <= 1e-15;
+        u = next;
+        if converged {
+            break;
+        }
     }
-    Some(0.5 * (a + b))
+    Some(u)
 }
 
 /// The crossing of the parcel that began the step of `h` at `start` (inside `domain`) and ended
@@ -154,6 +173,40 @@ mod tests {
     use super::*;
     use crate::physics::{Fluid, Forces, Particle, Vec3};
     use crate::solver::MethodKind;
+
+    #[test]
+    fn the_hermite_root_is_a_sign_change_of_the_cubic_in_a_few_steps() {
+        // Cubics through g0 ≤ 0 and g1 > 0 with slopes of every sign and size, some with three
+        // roots in (0, 1): the returned u has the cubic change sign within 1e-13 of it.
+        let cubic = |[g0, d0, g1, d1]: [f64; 4], u: f64| {
+            let (u2, u3) = (u * u, u * u * u);
+            (2.0 * u3 - 3.0 * u2 + 1.0) * g0 + (u3 - 2.0 * u2 + u) * d0 + (-2.0 * u3 + 3.0 * u2) * g1 + (u3 - u2) * d1
+        };
+        let mut cases =
+            vec![[-1.0, 0.5, 1.0, 0.5], [-1e-9, 1.0, 1.0, -3.0], [0.0, 2.0, 1e-12, 1.0], [-2.0, 9.0, 0.1, 9.0]];
+        let mut x = 0.123_f64;
+        for _ in 0..2000 {
+            let mut next = || {
+                x = (x * 9301.0 + 0.49297).fract();
+                x
+            };
+            let scale = 10f64.powf(6.0 * next() - 3.0);
+            cases.push([-scale * next(), 20.0 * next() - 10.0, scale * next() + 1e-300, 20.0 * next() - 10.0]);
+        }
+        for c in cases {
+            let u = hermite_root(c[0], c[1], c[2], c[3]).expect("the ends change sign");
+            assert!((0.0..=1.0).contains(&u), "{c:?}: {u}");
+            let (below, above) = ((u - 1e-13).max(0.0), (u + 1e-13).min(1.0));
+            assert!(
+                (cubic(c, below) <= 0.0 && cubic(c, above) >= 0.0)
+                    || (cubic(c, below) >= 0.0 && cubic(c, above) <= 0.0),
+                "{c:?}: no sign change around {u}: {} {}",
+                cubic(c, below),
+                cubic(c, above)
+            );
+        }
+        assert_eq!(hermite_root(1.0, 0.0, 2.0, 0.0), None, "no sign change between the ends");
+    }
 
     fn motion(position: [f64; 3], velocity: [f64; 3]) -> Motion {
         Motion { position, velocity, next_step: 0.0, carried: [f64::NAN; 3] }
