@@ -3,6 +3,7 @@
 //! ```text
 //! cargo xtask package [--plain]           build the library and write target/fmu/ParticleDrag.fmu
 //! cargo xtask scene FILE... [--plain]     build each scene file into target/fmu/<model name>.fmu
+//!                                         (FILE relative to the current directory)
 //! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
 //! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
 //! cargo xtask effects                     print the effects' scene keys (Markdown, from their specs)
@@ -15,7 +16,9 @@
 //!
 //! By default the library is built with cargo-zigbuild for `x86_64-unknown-linux-gnu.2.17`,
 //! so that it needs nothing newer than glibc 2.17 and loads on every Linux a master still runs
-//! on; `--plain` builds with the host toolchain instead (faster, but needs this host's glibc).
+//! on; `--plain` builds with the host toolchain instead (faster, but needs this host's glibc) and
+//! writes into `target/fmu-plain/`, so that it never replaces a portable FMU. cargo-zigbuild is
+//! taken from the project's `.venv` (scripts/setup installs it there) when that is not on PATH.
 //! The archive is reproducible: fixed entry order, timestamps and permissions.
 
 use std::fs;
@@ -42,6 +45,16 @@ fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
 }
 
+/// `path` with the project's `.venv/bin` in front, if the venv is there and not on it already.
+fn with_venv(path: Option<std::ffi::OsString>) -> Option<std::ffi::OsString> {
+    let bin = root().join(".venv/bin");
+    let dirs: Vec<PathBuf> = path.as_ref().map(|p| std::env::split_paths(p).collect()).unwrap_or_default();
+    if !bin.is_dir() || dirs.contains(&bin) {
+        return None;
+    }
+    std::env::join_paths(std::iter::once(bin).chain(dirs)).ok()
+}
+
 fn build_library(plain: bool) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
@@ -61,6 +74,11 @@ fn build_library(plain: bool) -> Result<PathBuf, String> {
         target_dir().join("x86_64-unknown-linux-gnu/release/libparticle_drag_fmu.so")
     };
     cmd.arg("--manifest-path").arg(&manifest).env("CARGO_TARGET_DIR", &target);
+    // cargo-zigbuild and ziglang live in the project's venv (scripts/setup): found there without
+    // an activated venv, as a fresh shell after the set-up commands has none.
+    if let Some(path) = with_venv(std::env::var_os("PATH")) {
+        cmd.env("PATH", path);
+    }
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(if plain {
@@ -129,8 +147,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
 
 /// The scene in `path` (relative to the workspace or absolute), with its layout and description.
 fn load(path: &Path) -> Result<(Scene, Layout, Description), String> {
-    let full = if path.is_absolute() { path.to_path_buf() } else { root().join(path) };
-    let text = fs::read_to_string(&full).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let scene = Scene::parse(&path.display().to_string(), &text).map_err(|e| e.to_string())?;
     let layout = Layout::build(&scene).map_err(|e| e.to_string())?;
     let description = Description::of(&layout);
@@ -165,7 +182,7 @@ fn load_all(paths: &[PathBuf]) -> Result<Vec<Loaded>, String> {
 }
 
 /// Writes the FMU of a loaded scene around the shared library `library`.
-fn package_scene(loaded: Loaded, library: &[u8]) -> Result<PathBuf, String> {
+fn package_scene(loaded: Loaded, library: &[u8], plain: bool) -> Result<PathBuf, String> {
     let Loaded { scene, layout, description } = loaded;
     let entries = vec![
         ("modelDescription.xml".to_string(), description.xml.as_bytes().to_vec()),
@@ -173,7 +190,7 @@ fn package_scene(loaded: Loaded, library: &[u8]) -> Result<PathBuf, String> {
         ("documentation/index.html".to_string(), docs::index_html(&layout, &description).into_bytes()),
         ("resources/scene.toml".to_string(), scene.text.into_bytes()),
     ];
-    let dir = target_dir().join("fmu");
+    let dir = target_dir().join(if plain { "fmu-plain" } else { "fmu" });
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let fmu = dir.join(format!("{}.fmu", layout.name));
     write_zip(&fmu, &entries)?;
@@ -187,7 +204,7 @@ fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
     check_exports(&so)?;
     let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     for loaded in scenes {
-        println!("wrote {}", package_scene(loaded, &library)?.display());
+        println!("wrote {}", package_scene(loaded, &library, plain)?.display());
     }
     Ok(())
 }
@@ -234,7 +251,7 @@ fn main() -> ExitCode {
     let plain = args.iter().any(|a| a == "--plain");
     let files: Vec<PathBuf> = args.iter().skip(1).filter(|a| !a.starts_with("--")).map(PathBuf::from).collect();
     let result = match args.first().map(String::as_str) {
-        Some("package") => package(&[PathBuf::from(DEFAULT_SCENE_FILE)], plain),
+        Some("package") => package(&[root().join(DEFAULT_SCENE_FILE)], plain),
         Some("scene") if !files.is_empty() => package(&files, plain),
         Some("description") => write_descriptions(),
         Some("effects") => {
@@ -242,7 +259,7 @@ fn main() -> ExitCode {
             Ok(())
         }
         Some("variables") => {
-            let path = files.first().cloned().unwrap_or_else(|| PathBuf::from(DEFAULT_SCENE_FILE));
+            let path = files.first().cloned().unwrap_or_else(|| root().join(DEFAULT_SCENE_FILE));
             load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
         }
         _ => Err(
