@@ -98,10 +98,12 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
     let reader = Reader { source, count };
     let radius = reader.scalar("cloud.radius", raw.radius, 50e-6)?;
     let density = reader.scalar("cloud.density", raw.density, 2650.0)?;
+    let position_span = raw.initial_position.as_ref().map(|p| p.span());
     let initial_position = reader.vector("cloud.initial_position", raw.initial_position)?;
     let initial_velocity = reader.vector("cloud.initial_velocity", raw.initial_velocity)?;
-    let domain =
-        super::boundary::domain(source, raw.domain, |domain, span| inside(&reader, domain, &initial_position, span))?;
+    let domain = super::boundary::domain(source, raw.domain, |domain, span| {
+        inside(&reader, domain, &initial_position, position_span.clone().unwrap_or(span))
+    })?;
     let injection = match raw.injection {
         Some(section) => Some(super::injection::parse(&reader, section, domain.as_ref())?),
         None => None,
@@ -143,7 +145,8 @@ pub(super) fn parse(source: &Source, raw: Spanned<CloudSection>) -> Result<Cloud
     })
 }
 
-/// Checks that the parcels start inside the domain, where the scene fixes where they start.
+/// Checks that the parcels start inside the domain, where the scene fixes where they start;
+/// the error points at `span`: the start positions, or the domain where they are the default.
 fn inside(reader: &Reader, domain: &CloudDomain, spec: &VectorSpec, span: Range<usize>) -> Result<(), SceneError> {
     let outside = match spec {
         VectorSpec::Value(v) => (!domain.contains(v.value)).then_some(0),
@@ -154,7 +157,7 @@ fn inside(reader: &Reader, domain: &CloudDomain, spec: &VectorSpec, span: Range<
         None => Ok(()),
         Some(i) => Err(reader.error(
             &span,
-            "cloud.domain",
+            "cloud.initial_position",
             format!("cloud.initial_position (parcel {}) is outside cloud.domain", i + 1),
         )),
     }

@@ -62,6 +62,10 @@ impl Source<'_> {
         if let Some(header) = table_header(line) {
             return header.to_string();
         }
+        if line.starts_with('[') {
+            // A header that does not close: its name as far as it goes, not a key of the table above.
+            return line.trim_matches(|c| c == '[' || c == ']' || c == ' ').to_string();
+        }
         let key = line.split('=').next().unwrap_or("").trim();
         let table = self.text[..line_start].lines().rev().find_map(|l| table_header(l.trim()));
         match table {
@@ -80,6 +84,14 @@ impl Source<'_> {
         if let Some(missing) = e.message().strip_prefix("missing field `").and_then(|m| m.split('`').next()) {
             let top_level = span.as_ref().is_none_or(|s| s.is_empty());
             key = if top_level || key.is_empty() { missing.to_string() } else { format!("{key}.{missing}") };
+            if key == "model" {
+                // The one table a scene cannot go without: say what it needs, not serde's words.
+                return self.error(
+                    span,
+                    "model.name",
+                    "a scene needs [model] with name = \"…\" (the FMU's model name, a C identifier)",
+                );
+            }
         }
         self.error(span, if key.is_empty() { "(file)" } else { &key }, e.message().trim().to_string())
     }

@@ -121,8 +121,11 @@ fn bad_scenes_are_refused_with_the_file_the_line_and_the_key() {
 #[test]
 fn a_scene_without_a_model_or_its_name_is_refused_naming_the_missing_key() {
     let e = parse("[fluid]\ndensity = 1.0\n").unwrap_err();
-    assert_eq!(e.key, "model", "{e}");
-    assert!(e.message.contains("missing field"), "{e}");
+    assert_eq!(e.key, "model.name", "{e}");
+    assert!(e.message.contains("needs [model] with name ="), "{e}");
+    // A header that does not close is named as itself, not as a key of the table above it.
+    let e = parse("[model]\nname = \"X\"\n[particle\nradius = 1e-5\n").unwrap_err();
+    assert_eq!((e.line, e.key.as_str()), (Some(3), "particle"), "{e}");
     let e = parse("[fluid]\ndensity = 1.0\n[model]\ndescription = \"no name\"\n").unwrap_err();
     assert_eq!(e.key, "model.name", "{e}");
 }
@@ -171,10 +174,20 @@ fn bad_clouds_are_refused_with_the_line_and_the_key() {
         "particle",
         "remove the [particle] table",
     );
+    // The error points at the start positions (a point or a box), not at the domain.
     refused(
         &cloud("initial_position = [0.0, 0.0, 5.0]\n[cloud.domain]\nmin = [0.0, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n"),
-        6,
-        "cloud.domain",
+        5,
+        "cloud.initial_position",
+        "outside cloud.domain",
+    );
+    refused(
+        &cloud(
+            "initial_position = { box = { min = [0.0, 0.0, 0.5], max = [1.0, 1.0, 2.0] } }\n\
+             [cloud.domain]\nmin = [0.0, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n",
+        ),
+        5,
+        "cloud.initial_position",
         "outside cloud.domain",
     );
     refused(

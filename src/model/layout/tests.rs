@@ -27,7 +27,18 @@ fn a_start_value_outside_its_domain_names_the_line_and_the_key() {
     assert_eq!((e.line, e.key.as_str()), (Some(9), "cloud.domain.restitution"), "{e}");
     let text = "[model]\nname = \"A\"\n[solver]\ntolerance = 0.5\n";
     let e = Layout::build(&Scene::parse("bad.toml", text).unwrap()).unwrap_err();
-    assert!(e.to_string().starts_with("bad.toml:4: solver.tolerance: solver.tolerance = 0.5 is out of range"), "{e}");
+    assert_eq!(e.to_string(), "bad.toml:4: solver.tolerance: solver.tolerance = 0.5 is out of range [1e-14, 0.1]");
+    // A distribution's parameter is named by its whole key, with its range.
+    let text = "[model]\nname = \"A\"\n[cloud]\ncount = 3\nradius = { lognormal = { median = 3e-5, geometric_std = 0.5 } }\n\
+                density = { uniform = { min = -1.0, max = 3000.0 } }\n";
+    let e = Layout::build(&Scene::parse("bad.toml", text).unwrap()).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "bad.toml:5: cloud.radius.lognormal.geometric_std: cloud.radius.lognormal.geometric_std = 0.5 is out of range [1, 1000]"
+    );
+    let text = text.replace("geometric_std = 0.5", "geometric_std = 1.5");
+    let e = Layout::build(&Scene::parse("bad.toml", &text).unwrap()).unwrap_err();
+    assert_eq!(e.to_string(), "bad.toml:6: cloud.density.uniform.min: cloud.density.uniform.min = -1 must be > 0");
 }
 
 #[test]

@@ -64,7 +64,7 @@ pub(super) fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuant
                 )
                 .unit(q.unit)
                 .domain(Domain::Positive)
-                .start(m, q.key),
+                .start(m, &format!("{}.lognormal.median", q.key)),
             )?;
             b.declare(
                 Declaration::new(
@@ -78,21 +78,21 @@ pub(super) fn declare_scalar(b: &mut Builder, spec: &ScalarSpec, q: &ScalarQuant
                 )
                 .unit(Unit::One)
                 .domain(Domain::Range { min: 1.0, max: 1e3 })
-                .start(g, q.key),
+                .start(g, &format!("{}.lognormal.geometric_std", q.key)),
             )
         }
         ScalarSpec::Uniform { min: lo, max: hi } => {
-            for (quantity, bound, suffix, text) in [(min, lo, ".min", "Lower"), (max, hi, ".max", "Upper")] {
+            for (quantity, bound, suffix, text) in [(min, lo, "min", "Lower"), (max, hi, "max", "Upper")] {
                 b.declare(
                     Declaration::new(
                         quantity,
-                        name(suffix),
+                        name(&format!(".{suffix}")),
                         Parameter,
                         format!("{text} bound of the {whose}s' uniform {} (> 0)", q.what.to_lowercase()),
                     )
                     .unit(q.unit)
                     .domain(Domain::Positive)
-                    .start(bound, q.key),
+                    .start(bound, &format!("{}.uniform.{suffix}", q.key)),
                 )?;
             }
             Ok(())

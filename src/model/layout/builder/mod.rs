@@ -163,10 +163,15 @@ impl Builder<'_> {
                     let value = values[c];
                     if let Some(reason) = d.domain.violation(value) {
                         let shown = if components == 1 { key.to_string() } else { format!("{key}[{c}]") };
+                        // The range too, as the FMU says it when a master sets the value.
+                        let range = match d.domain {
+                            Domain::Range { min, max } => format!(" [{}, {}]", Decimal(min), Decimal(max)),
+                            _ => String::new(),
+                        };
                         return Err(self.scene.error(
                             span.clone(),
                             key,
-                            format!("{shown} = {} {reason}", Decimal(value)),
+                            format!("{shown} = {} {reason}{range}", Decimal(value)),
                         ));
                     }
                     Some(value)
