@@ -9,7 +9,7 @@ use particle_drag_fmu::model::{Body, Instance};
 use particle_drag_fmu::scene::Scene;
 
 mod direct;
-use direct::{Quiet, get, get_integer, instance, run, set, vector, vr};
+use direct::{Quiet, every_real, get, get_integer, instance, run, set, vector, vr};
 
 const PHYSICS: &str = "[fluid]\nvelocity = [0.1, 0.0, 0.4]\n[effects.gravity]\n[effects.buoyancy]\n\
                        [effects.pressure_gradient]\n[effects.added_mass]\n";
@@ -159,16 +159,7 @@ fn no_output_bit_depends_on_the_number_of_threads() {
         run(&mut i, 10, 0.01);
         // The instance's own pool has the threads asked for (none for one: the calling thread).
         assert_eq!(i.worker_threads(), if threads == 1 { 0 } else { threads as usize });
-        let layout = i.layout().clone();
-        let vrs: Vec<u32> = (0..layout.len() as u32)
-            .filter(|&vr| {
-                let v = layout.variable(vr).unwrap();
-                v.base == particle_drag_fmu::model::variables::BaseType::Real
-            })
-            .collect();
-        let mut out = vec![0.0; vrs.len()];
-        i.get_real(&vrs, &mut out).unwrap();
-        out.iter().map(|x| x.to_bits()).collect::<Vec<u64>>()
+        every_real(&mut i)
     };
     let one = outputs(1);
     assert_eq!(one, outputs(2));

@@ -4,7 +4,7 @@ mod common;
 mod direct;
 
 use common::{Case, G0, rel};
-use direct::{get, get_integer, instance, run, set, vector};
+use direct::{every_real, get, get_integer, instance, run, set, vector};
 use particle_drag_fmu::model::{Instance, Status};
 use particle_drag_fmu::scene::Scene;
 
@@ -248,17 +248,6 @@ fn the_mass_balance_closes_at_every_communication_point_over_ten_thousand_random
         refusals > 100 && deposits > 100 && escapes > 100,
         "{refusals} refusals, {deposits} deposits, {escapes} escapes"
     );
-}
-
-/// Every Real of `i` now, as bits.
-fn every_real(i: &mut Instance) -> Vec<u64> {
-    let layout = i.layout().clone();
-    let vrs: Vec<u32> = (0..layout.len() as u32)
-        .filter(|&vr| layout.variable(vr).unwrap().base == particle_drag_fmu::model::variables::BaseType::Real)
-        .collect();
-    let mut out = vec![0.0; vrs.len()];
-    i.get_real(&vrs, &mut out).unwrap();
-    out.iter().map(|x| x.to_bits()).collect()
 }
 
 #[test]

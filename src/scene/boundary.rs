@@ -62,6 +62,19 @@ impl Face {
     }
 }
 
+/// The face `name` names, or the error that names `key` at its place: one message for every key
+/// that takes a face.
+pub(super) fn face_named(source: &Source, name: &Spanned<String>, key: &str) -> Result<Face, SceneError> {
+    Face::ALL.into_iter().find(|f| f.name() == name.get_ref()).ok_or_else(|| {
+        let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
+        source.error(
+            Some(name.span()),
+            key,
+            format!("unknown face \"{}\" (one of: {})", name.get_ref(), known.join(", ")),
+        )
+    })
+}
+
 /// What a face that is not an outlet does with a parcel that reaches it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WallLaw {
@@ -209,14 +222,7 @@ pub(super) fn domain(
             }
             let mut faces = Vec::new();
             for f in &d.faces {
-                let Some(face) = Face::ALL.into_iter().find(|face| face.name() == f.get_ref()) else {
-                    let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
-                    return Err(source.error(
-                        Some(f.span()),
-                        "cloud.domain.faces",
-                        format!("unknown face \"{}\" (one of: {})", f.get_ref(), known.join(", ")),
-                    ));
-                };
+                let face = face_named(source, f, "cloud.domain.faces")?;
                 if faces.contains(&face) {
                     return Err(source.error(
                         Some(f.span()),
@@ -229,14 +235,7 @@ pub(super) fn domain(
             let mut walls = [WallLaw::Pass; 6];
             for (name, law) in d.walls.iter().flatten() {
                 let key = format!("cloud.domain.walls.{}", name.get_ref());
-                let Some(face) = Face::ALL.into_iter().find(|face| face.name() == name.get_ref()) else {
-                    let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
-                    return Err(source.error(
-                        Some(name.span()),
-                        &key,
-                        format!("unknown face \"{}\" (one of: {})", name.get_ref(), known.join(", ")),
-                    ));
-                };
+                let face = face_named(source, name, &key)?;
                 let Some(&w) = WallLaw::ALL.iter().find(|w| w.name() == law.get_ref()) else {
                     let known: Vec<&str> = WallLaw::ALL.iter().map(|w| w.name()).collect();
                     return Err(source.error(

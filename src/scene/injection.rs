@@ -146,14 +146,7 @@ pub(super) fn parse(
         }
         (None, Some(name)) => {
             let key = "cloud.injection.face";
-            let Some(face) = Face::ALL.into_iter().find(|f| f.name() == name.get_ref()) else {
-                let known: Vec<&str> = Face::ALL.iter().map(|f| f.name()).collect();
-                return Err(error(
-                    &name.span(),
-                    key,
-                    format!("unknown face \"{}\" (one of: {})", name.get_ref(), known.join(", ")),
-                ));
-            };
+            let face = super::boundary::face_named(reader.source, name, key)?;
             if domain.is_none() {
                 return Err(error(&name.span(), key, "injection on a face needs a [cloud.domain]".into()));
             }

@@ -65,3 +65,14 @@ pub fn run(i: &mut Instance, steps: usize, h: f64) {
 pub fn vector(i: &mut Instance, stem: &str) -> [f64; 3] {
     ["x", "y", "z"].map(|c| get(i, &format!("{stem}.{c}")))
 }
+
+/// Every Real of `i` now, as bits.
+pub fn every_real(i: &mut Instance) -> Vec<u64> {
+    let layout = i.layout().clone();
+    let vrs: Vec<u32> = (0..layout.len() as u32)
+        .filter(|&vr| layout.variable(vr).unwrap().base == particle_drag_fmu::model::variables::BaseType::Real)
+        .collect();
+    let mut out = vec![0.0; vrs.len()];
+    i.get_real(&vrs, &mut out).unwrap();
+    out.iter().map(|x| x.to_bits()).collect()
+}

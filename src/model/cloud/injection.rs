@@ -17,12 +17,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::physics::{Fluid, Particle, Vec3};
-use crate::scene::sampling::{stream, unit_draw};
-use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity};
+use crate::scene::sampling::stream;
+use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity, VectorSpec};
 use crate::solver::{Integrator, Method, SolveError};
 
 use super::walls::{self, Fate};
-use super::{Boundary, Frozen, Motion, scalar};
+use super::{Boundary, Frozen, Motion, scalar, vector};
 
 /// The injection as the instance's values set it now.
 #[derive(Clone, Copy, Debug)]
@@ -136,24 +136,17 @@ impl Feed<'_> {
         let i = n as usize;
         let radius = scalar(&scene.radius, self.radius, seed, stream::INLET_RADIUS, i);
         let density = scalar(&scene.density, self.density, seed, stream::INLET_DENSITY, i);
-        let box_draw = |min: &[f64; 3], max: &[f64; 3], streams: [u64; 3]| -> [f64; 3] {
-            std::array::from_fn(|c| min[c] + unit_draw(seed, streams[c], n) * (max[c] - min[c]))
-        };
+        // The cloud's own draws of a vector form, on the injection's streams.
         let position = match &scene.place {
-            InjectionPlace::Vector(crate::scene::VectorSpec::Box { min, max }) => {
-                box_draw(min, max, stream::INLET_POSITION)
-            }
-            InjectionPlace::Vector(_) => self.position.expect("one injection point is a parameter"),
+            InjectionPlace::Vector(spec) => vector(spec, self.position, seed, stream::INLET_POSITION, i),
             InjectionPlace::Face(face) => {
                 let domain = domain.expect("injection on a face has a domain (the scene checks)");
-                on_face(domain, *face, box_draw(&domain.min, &domain.max, stream::INLET_POSITION))
+                let over = VectorSpec::Box { min: domain.min, max: domain.max };
+                on_face(domain, *face, vector(&over, None, seed, stream::INLET_POSITION, i))
             }
         };
         let velocity = match &scene.velocity {
-            InjectionVelocity::Vector(crate::scene::VectorSpec::Box { min, max }) => {
-                box_draw(min, max, stream::INLET_VELOCITY)
-            }
-            InjectionVelocity::Vector(_) => self.velocity.expect("one injection velocity is a parameter"),
+            InjectionVelocity::Vector(spec) => vector(spec, self.velocity, seed, stream::INLET_VELOCITY, i),
             InjectionVelocity::FluidRelative(_) => {
                 let slip = Vec3::from(self.slip.expect("the slip is a parameter"));
                 (fluid.velocity + a_f * time + slip).into()

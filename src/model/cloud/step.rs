@@ -25,7 +25,7 @@ pub(super) struct Scratch {
     next: Vec<Motion>,
     /// Each chunk's result.
     results: Vec<ChunkResult>,
-    /// Whether the parcel in each slot left the domain in this step.
+    /// Whether the parcel in each slot left the domain in this step (a cloud without a feed).
     gone: Vec<bool>,
     /// Each chunk's working memory (chunks run in parallel).
     chunk_buffers: Vec<ChunkBuffers>,
@@ -102,10 +102,10 @@ impl Cloud {
             // The new order's buffers hold every slot from the start (a fed cloud grows and
             // shrinks): a fed cloud's list of holes, or the others' stable partition.
             let capacity = self.motion.len();
-            scratch.gone.reserve(capacity);
             if feed.is_some() {
                 scratch.holes.reserve(capacity);
             } else {
+                scratch.gone.reserve(capacity);
                 scratch.order.reserve(capacity);
                 scratch.particles.reserve(capacity);
                 scratch.ids.reserve(capacity);
@@ -173,19 +173,15 @@ impl Cloud {
             return Err((Failing::Parcel(self.id[s] as usize), e));
         }
         let mut steps: u64 = scratch.results.iter().map(|r| *r.as_ref().expect("no chunk failed")).sum();
-        let gone = &mut scratch.gone;
-        gone.clear();
-        gone.resize(active, false);
-        for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
-            for &(j, fate) in &chunk.fates {
-                gone[k * CHUNK + j] = fate != Fate::Inside;
-            }
-        }
         // The newcomers, integrated before anything is kept: at most as many as there can be free
         // slots once the parcels outside have left.
         let schedule = feed.map(|f| (f, injection::Schedule::of(&f, &self.fed, h)));
         if let Some((feed, schedule)) = &schedule {
-            let free = (self.motion.len() - active + gone.iter().filter(|g| **g).count()) as u64;
+            let left: usize = scratch.chunk_buffers[..chunks]
+                .iter()
+                .map(|chunk| chunk.fates.iter().filter(|(_, fate)| *fate != Fate::Inside).count())
+                .sum();
+            let free = (self.motion.len() - active + left) as u64;
             let arrivals = Arrivals { feed, schedule, frozen: &frozen, template, boundary };
             match self.arrive(&arrivals, free, pool, &mut scratch.newcomers) {
                 Ok(accepted) => steps += accepted,
@@ -211,7 +207,7 @@ impl Cloud {
         }
         match schedule {
             Some((_, schedule)) => self.refill(&mut scratch, chunks, &schedule, boundary.map(|b| b.domain), times),
-            None => self.keep(&mut scratch),
+            None => self.keep(&mut scratch, chunks),
         }
         self.scratch = scratch;
         Ok(())
@@ -247,8 +243,16 @@ impl Cloud {
 
     /// Keeps the step's new motion: the parcels still in the cloud keep their order (a stable
     /// partition), those that just left follow, then the slots that were free before.
-    fn keep(&mut self, scratch: &mut Scratch) {
+    fn keep(&mut self, scratch: &mut Scratch, chunks: usize) {
         let active = self.active;
+        let gone = &mut scratch.gone;
+        gone.clear();
+        gone.resize(active, false);
+        for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
+            for &(j, fate) in &chunk.fates {
+                gone[k * CHUNK + j] = fate != Fate::Inside;
+            }
+        }
         let (gone, next) = (&scratch.gone, &scratch.next);
         if !gone.iter().any(|g| *g) {
             if active == self.motion.len() {
@@ -366,18 +370,12 @@ impl Cloud {
     }
 
     /// Counts what the walls did with `grain` (`fate`, in the step that began at `times.0` of a
-    /// run that began at `times.1`); returns whether it is still in the cloud.
-    fn settle(&mut self, grain: Grain, fate: Fate, domain: &CloudDomain, times: (f64, f64)) -> bool {
+    /// run that began at `times.1`): an escape or a deposit; nothing for a parcel still inside.
+    fn settle(&mut self, grain: Grain, fate: Fate, domain: &CloudDomain, times: (f64, f64)) {
         match fate {
-            Fate::Inside => true,
-            Fate::Left { face, time } => {
-                self.record_escape(&grain, face, t_of(times, time) - grain.born, domain);
-                false
-            }
-            Fate::Deposited(face) => {
-                self.escaped.deposited[face.index()] += self.mass_of(&grain);
-                false
-            }
+            Fate::Inside => {}
+            Fate::Left { face, time } => self.record_escape(&grain, face, t_of(times, time) - grain.born, domain),
+            Fate::Deposited(face) => self.escaped.deposited[face.index()] += self.mass_of(&grain),
         }
     }
 

@@ -70,12 +70,12 @@ impl Instance {
     /// The cloud the parameters describe now, at its start.
     fn draw_cloud(&self) -> CallResult<Cloud> {
         let scene = self.layout.cloud.as_ref().expect("a cloud scene");
-        let radius = self.scalar_parameters(RADIUS);
-        let density = self.scalar_parameters(DENSITY);
+        let radius = self.scalar_parameters(Quantity::CLOUD_RADIUS);
+        let density = self.scalar_parameters(Quantity::CLOUD_DENSITY);
         let mut checks = vec![("cloud.radius", &scene.radius, radius), ("cloud.density", &scene.density, density)];
         if let Some(injection) = &scene.injection {
-            checks.push(("inlet.radius", &injection.radius, self.scalar_parameters(INLET_RADIUS)));
-            checks.push(("inlet.density", &injection.density, self.scalar_parameters(INLET_DENSITY)));
+            checks.push(("inlet.radius", &injection.radius, self.scalar_parameters(Quantity::INLET_RADIUS)));
+            checks.push(("inlet.density", &injection.density, self.scalar_parameters(Quantity::INLET_DENSITY)));
             if let (Some(domain), Some(p)) = (&scene.domain, self.vector(Quantity::InletPosition))
                 && !domain.contains(p.into())
             {
@@ -108,36 +108,3 @@ impl Instance {
         Cloud::draw(&draw).map_err(|e| Failure::error(format!("parcel {}: {}", e.parcel + 1, e.message)))
     }
 }
-
-/// The cloud's radius quantities: one value, median, spread, min, max.
-const RADIUS: [Quantity; 5] = [
-    Quantity::CloudRadius,
-    Quantity::CloudRadiusMedian,
-    Quantity::CloudRadiusSpread,
-    Quantity::CloudRadiusMin,
-    Quantity::CloudRadiusMax,
-];
-/// The cloud's density quantities.
-const DENSITY: [Quantity; 5] = [
-    Quantity::CloudDensity,
-    Quantity::CloudDensityMedian,
-    Quantity::CloudDensitySpread,
-    Quantity::CloudDensityMin,
-    Quantity::CloudDensityMax,
-];
-/// The injected parcels' radius quantities.
-pub(super) const INLET_RADIUS: [Quantity; 5] = [
-    Quantity::InletRadius,
-    Quantity::InletRadiusMedian,
-    Quantity::InletRadiusSpread,
-    Quantity::InletRadiusMin,
-    Quantity::InletRadiusMax,
-];
-/// The injected parcels' density quantities.
-pub(super) const INLET_DENSITY: [Quantity; 5] = [
-    Quantity::InletDensity,
-    Quantity::InletDensityMedian,
-    Quantity::InletDensitySpread,
-    Quantity::InletDensityMin,
-    Quantity::InletDensityMax,
-];

@@ -417,6 +417,40 @@ impl Quantity {
         }
     }
 
+    /// The cloud's radius parameters, in the order the scalar forms give them: one value,
+    /// median, geometric standard deviation, min, max.
+    pub const CLOUD_RADIUS: [Quantity; 5] = [
+        Quantity::CloudRadius,
+        Quantity::CloudRadiusMedian,
+        Quantity::CloudRadiusSpread,
+        Quantity::CloudRadiusMin,
+        Quantity::CloudRadiusMax,
+    ];
+    /// The cloud's density parameters, as [`Quantity::CLOUD_RADIUS`].
+    pub const CLOUD_DENSITY: [Quantity; 5] = [
+        Quantity::CloudDensity,
+        Quantity::CloudDensityMedian,
+        Quantity::CloudDensitySpread,
+        Quantity::CloudDensityMin,
+        Quantity::CloudDensityMax,
+    ];
+    /// The injected parcels' radius parameters, as [`Quantity::CLOUD_RADIUS`].
+    pub const INLET_RADIUS: [Quantity; 5] = [
+        Quantity::InletRadius,
+        Quantity::InletRadiusMedian,
+        Quantity::InletRadiusSpread,
+        Quantity::InletRadiusMin,
+        Quantity::InletRadiusMax,
+    ];
+    /// The injected parcels' density parameters, as [`Quantity::CLOUD_RADIUS`].
+    pub const INLET_DENSITY: [Quantity; 5] = [
+        Quantity::InletDensity,
+        Quantity::InletDensityMedian,
+        Quantity::InletDensitySpread,
+        Quantity::InletDensityMin,
+        Quantity::InletDensityMax,
+    ];
+
     /// The quantity's position in [`Quantity::ALL`] (declaration order, which a test holds).
     pub const fn index(self) -> usize {
         self as usize

@@ -122,13 +122,7 @@ pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> R
             what: "Radius",
             whose: "parcel",
             unit: Unit::Metre,
-            quantities: [
-                Quantity::CloudRadius,
-                Quantity::CloudRadiusMedian,
-                Quantity::CloudRadiusSpread,
-                Quantity::CloudRadiusMin,
-                Quantity::CloudRadiusMax,
-            ],
+            quantities: Quantity::CLOUD_RADIUS,
         },
     )?;
     declare_scalar(
@@ -139,13 +133,7 @@ pub(super) fn declare_cloud_parameters(b: &mut Builder, cloud: &CloudScene) -> R
             what: "Material density",
             whose: "parcel",
             unit: Unit::KilogramPerCubicMetre,
-            quantities: [
-                Quantity::CloudDensity,
-                Quantity::CloudDensityMedian,
-                Quantity::CloudDensitySpread,
-                Quantity::CloudDensityMin,
-                Quantity::CloudDensityMax,
-            ],
+            quantities: Quantity::CLOUD_DENSITY,
         },
     )?;
     for (quantity, spec, key, unit, text) in [
@@ -180,10 +168,7 @@ pub(super) fn declare_cloud_outputs(
 ) -> Result<(), SceneError> {
     use Causality::Output;
     let outputs = b.scene.outputs.cloud;
-    let mut motion: Vec<u32> = Vec::new();
-    for q in CLOUD_PARAMETERS {
-        motion.extend(b.vrs(q));
-    }
+    let motion = b.vrs_of(&CLOUD_PARAMETERS);
     let with = |d: Declaration, deps: &[u32]| {
         let components = d.quantity.components();
         Declaration { depends_on: vec![deps.to_vec(); components], ..d }
@@ -423,21 +408,8 @@ pub(super) fn declare_cloud_outputs(
 /// The per-parcel variables: the drawn radius and density, and the per-parcel outputs.
 pub(super) fn declare_parcel_outputs(b: &mut Builder, scene: &Scene, drag_depends: &[u32]) -> Result<(), SceneError> {
     use Causality::{CalculatedParameter, Output};
-    let mut radius_deps = b.vrs(Quantity::CloudRadius);
-    for q in
-        [Quantity::CloudRadiusMedian, Quantity::CloudRadiusSpread, Quantity::CloudRadiusMin, Quantity::CloudRadiusMax]
-    {
-        radius_deps.extend(b.vrs(q));
-    }
-    let mut density_deps = b.vrs(Quantity::CloudDensity);
-    for q in [
-        Quantity::CloudDensityMedian,
-        Quantity::CloudDensitySpread,
-        Quantity::CloudDensityMin,
-        Quantity::CloudDensityMax,
-    ] {
-        density_deps.extend(b.vrs(q));
-    }
+    let radius_deps = b.vrs_of(&Quantity::CLOUD_RADIUS);
+    let density_deps = b.vrs_of(&Quantity::CLOUD_DENSITY);
     let d = Declaration::new(Quantity::ParcelRadius, "particle[#].radius", CalculatedParameter, "Radius of parcel #")
         .unit(Unit::Metre)
         .domain(Domain::Positive);
@@ -451,10 +423,7 @@ pub(super) fn declare_parcel_outputs(b: &mut Builder, scene: &Scene, drag_depend
     .unit(Unit::KilogramPerCubicMetre)
     .domain(Domain::Positive);
     b.declare_parcels(Declaration { depends_on: vec![density_deps], ..d })?;
-    let mut motion: Vec<u32> = Vec::new();
-    for q in CLOUD_PARAMETERS {
-        motion.extend(b.vrs(q));
-    }
+    let motion = b.vrs_of(&CLOUD_PARAMETERS);
     let outputs = scene.outputs;
     let per = |d: Declaration, deps: &[u32]| {
         let components = d.quantity.components();

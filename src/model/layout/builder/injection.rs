@@ -54,13 +54,7 @@ pub(super) fn declare_injection(b: &mut Builder, injection: &InjectionScene) -> 
             what: "Radius",
             whose: "injected parcel",
             unit: Unit::Metre,
-            quantities: [
-                Quantity::InletRadius,
-                Quantity::InletRadiusMedian,
-                Quantity::InletRadiusSpread,
-                Quantity::InletRadiusMin,
-                Quantity::InletRadiusMax,
-            ],
+            quantities: Quantity::INLET_RADIUS,
         },
     )?;
     declare_scalar(
@@ -71,13 +65,7 @@ pub(super) fn declare_injection(b: &mut Builder, injection: &InjectionScene) -> 
             what: "Material density",
             whose: "injected parcel",
             unit: Unit::KilogramPerCubicMetre,
-            quantities: [
-                Quantity::InletDensity,
-                Quantity::InletDensityMedian,
-                Quantity::InletDensitySpread,
-                Quantity::InletDensityMin,
-                Quantity::InletDensityMax,
-            ],
+            quantities: Quantity::INLET_DENSITY,
         },
     )?;
     if let InjectionPlace::Vector(VectorSpec::Value(p)) = &injection.place {

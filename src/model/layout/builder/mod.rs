@@ -208,6 +208,12 @@ impl Builder<'_> {
         self.offsets[quantity.index()]
     }
 
+    /// The value references of every component of each of `quantities`, in order (those absent
+    /// give none).
+    fn vrs_of(&self, quantities: &[Quantity]) -> Vec<u32> {
+        quantities.iter().flat_map(|&q| self.vrs(q)).collect()
+    }
+
     /// The value references of every component of `quantity` (empty when absent).
     fn vrs(&self, quantity: Quantity) -> Vec<u32> {
         self.vr(quantity).map_or_else(Vec::new, |first| (first..first + quantity.components() as u32).collect())
@@ -322,17 +328,12 @@ impl Layout {
             drag_depends.extend(e.parameters.clone());
         }
         drag_depends.extend(b.vrs(Quantity::InitialVelocity));
-        for q in CLOUD_PARAMETERS {
-            drag_depends.extend(b.vrs(q));
-        }
+        drag_depends.extend(b.vrs_of(&CLOUD_PARAMETERS));
         let outputs = scene.outputs;
         if let Some(cloud) = &scene.cloud {
             declare_cloud_outputs(&mut b, cloud, &declared_effects, &drag_depends)?;
             if cloud.injection.is_some() {
-                let mut motion: Vec<u32> = Vec::new();
-                for q in CLOUD_PARAMETERS {
-                    motion.extend(b.vrs(q));
-                }
+                let motion = b.vrs_of(&CLOUD_PARAMETERS);
                 declare_injection_outputs(&mut b, &motion)?;
             }
         }
