@@ -13,5 +13,8 @@
 fn main() {
     let map = std::path::Path::new(&std::env::var("CARGO_MANIFEST_DIR").unwrap()).join("exports.map");
     println!("cargo:rerun-if-changed=exports.map");
-    println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", map.display());
+    // A version script is an ELF linker's: Windows and macOS linkers refuse the flag.
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", map.display());
+    }
 }

@@ -17,6 +17,27 @@ use particle_drag_fmu::fmi2::EXPORTED;
 const ALLOWED_NEEDED: [&str; 6] =
     ["libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2"];
 
+/// The platforms in `<Name>.fmu` besides linux64, as (folder, library extension): every one the
+/// packager builds, less those `PARTICLE_DRAG_MISSING_PLATFORMS` names (scripts/test sets it to
+/// what `cargo xtask platforms` could not build here, and says so).
+fn other_platforms() -> Vec<(&'static str, &'static str)> {
+    let missing = std::env::var("PARTICLE_DRAG_MISSING_PLATFORMS").unwrap_or_default();
+    [("win64", "dll"), ("darwin64", "dylib")]
+        .into_iter()
+        .filter(|(folder, _)| !missing.split([' ', ',']).any(|m| m == *folder))
+        .collect()
+}
+
+/// The archive entries of scene `name`'s main FMU.
+fn entries_of(name: &str) -> Vec<String> {
+    let mut want: Vec<String> = std::iter::once(format!("binaries/linux64/{name}.so"))
+        .chain(other_platforms().into_iter().map(|(folder, ext)| format!("binaries/{folder}/{name}.{ext}")))
+        .chain(["documentation/index.html", "modelDescription.xml", "resources/scene.toml"].map(String::from))
+        .collect();
+    want.sort();
+    want
+}
+
 fn fmu_path() -> PathBuf {
     std::env::var_os("PARTICLE_DRAG_FMU")
         .map(PathBuf::from)
@@ -52,15 +73,7 @@ fn archive_has_the_standard_layout() {
     let zip = archive();
     let mut names: Vec<&str> = zip.file_names().collect();
     names.sort();
-    assert_eq!(
-        names,
-        [
-            "binaries/linux64/ParticleDrag.so",
-            "documentation/index.html",
-            "modelDescription.xml",
-            "resources/scene.toml"
-        ]
-    );
+    assert_eq!(names, entries_of("ParticleDrag"));
 }
 
 #[test]
@@ -159,16 +172,31 @@ fn every_example_scene_fmu_holds_the_same_library_under_its_own_name_and_its_sce
         let mut zip = zip::ZipArchive::new(file).unwrap();
         let mut names: Vec<String> = zip.file_names().map(str::to_string).collect();
         names.sort();
+        assert_eq!(names, entries_of(&parsed.name), "{}", fmu.display());
         let so = format!("binaries/linux64/{}.so", parsed.name);
-        let mut want = vec![
-            so.clone(),
-            "documentation/index.html".into(),
-            "modelDescription.xml".into(),
-            "resources/scene.toml".into(),
-        ];
-        want.sort();
-        assert_eq!(names, want, "{}", fmu.display());
         assert!(library(&mut zip, &so) == reference, "{}: the library differs from ParticleDrag.so", fmu.display());
+        for (folder, ext) in other_platforms() {
+            let theirs = library(&mut zip, &format!("binaries/{folder}/{}.{ext}", parsed.name));
+            let default = library(&mut archive(), &format!("binaries/{folder}/ParticleDrag.{ext}"));
+            assert!(theirs == default, "{}: the {folder} library differs from ParticleDrag's", fmu.display());
+        }
+        if !std::env::var("PARTICLE_DRAG_MISSING_PLATFORMS").unwrap_or_default().contains("aarch64") {
+            // The ARM Linux FMU: the same description, documentation and scene, and an aarch64
+            // library where fmpy looks for it on such a machine.
+            let arm = root.join("target/fmu-aarch64").join(format!("{}-aarch64.fmu", parsed.name));
+            let file = std::fs::File::open(&arm).unwrap_or_else(|e| panic!("{}: {e}", arm.display()));
+            let mut arm_zip = zip::ZipArchive::new(file).unwrap();
+            let mut arm_names: Vec<String> = arm_zip.file_names().map(str::to_string).collect();
+            arm_names.sort();
+            let mut want = vec![so.clone(), "documentation/index.html".into(), "modelDescription.xml".into()];
+            want.push("resources/scene.toml".into());
+            assert_eq!(arm_names, want, "{}", arm.display());
+            for name in &want[1..] {
+                assert!(library(&mut arm_zip, name) == library(&mut zip, name), "{}: {name} differs", arm.display());
+            }
+            // e_machine 183: AArch64.
+            assert_eq!(library(&mut arm_zip, &so)[18..20], [183, 0], "{}: not an aarch64 library", arm.display());
+        }
         let mut packed = String::new();
         zip.by_name("resources/scene.toml").unwrap().read_to_string(&mut packed).unwrap();
         assert_eq!(packed, text, "{}: resources/scene.toml is not the scene file", fmu.display());

@@ -1,25 +1,33 @@
 //! Builds and packages the FMU.
 //!
 //! ```text
-//! cargo xtask package [--plain]           build the library and write target/fmu/ParticleDrag.fmu
-//! cargo xtask scene FILE... [--plain]     build each scene file into target/fmu/<model name>.fmu
-//!                                         (FILE relative to the current directory)
+//! cargo xtask package [--plain] [--platforms=P,...]        build the library and write target/fmu/ParticleDrag.fmu
+//! cargo xtask scene FILE... [--plain] [--platforms=P,...]  build each scene file into target/fmu/<model name>.fmu
+//!                                                          (FILE relative to the current directory)
+//! cargo xtask platforms                   say which platforms this machine can build, and what the others need
 //! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
 //! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
 //! cargo xtask effects                     print the effects' scene keys (Markdown, from their specs)
 //! ```
 //!
 //! Every FMU holds the same shared library, named after the scene's model name (as FMI requires:
-//! binaries/linux64/<modelIdentifier>.so), and the scene file itself as `resources/scene.toml`,
-//! which the library reads at fmi2Instantiate. The default `ParticleDrag.fmu` is the scene
-//! `examples/scenes/particle-drag.toml`.
+//! binaries/<platform>/<modelIdentifier>.<so|dll|dylib>), and the scene file itself as
+//! `resources/scene.toml`, which the library reads at fmi2Instantiate. The default
+//! `ParticleDrag.fmu` is the scene `examples/scenes/particle-drag.toml`.
 //!
-//! By default the library is built with cargo-zigbuild for `x86_64-unknown-linux-gnu.2.17`,
-//! so that it needs nothing newer than glibc 2.17 and loads on every Linux a master still runs
-//! on; `--plain` builds with the host toolchain instead (faster, but needs this host's glibc) and
-//! writes into `target/fmu-plain/`, so that it never replaces a portable FMU. cargo-zigbuild is
-//! taken from the project's `.venv` (scripts/setup installs it there) when that is not on PATH.
-//! The archive is reproducible: fixed entry order, timestamps and permissions.
+//! By default `target/fmu/<Name>.fmu` carries `binaries/linux64` (x86-64, glibc 2.17),
+//! `binaries/win64` and `binaries/darwin64` (universal x86-64 + arm64), and
+//! `target/fmu-aarch64/<Name>-aarch64.fmu` carries the ARM Linux library in `binaries/linux64`
+//! (see [`platform`] for how each is built and why). `--platforms=linux64,win64` builds only
+//! those, `--platforms=available` every one this machine has the tools for; `--plain` builds the linux64 library with the host toolchain instead (faster, but
+//! needs this host's glibc) and writes into `target/fmu-plain/`, so that it never replaces a
+//! portable FMU. cargo-zigbuild and zig are taken from the project's `.venv` (scripts/setup
+//! installs them there) when they are not on PATH. Every library's exports are checked
+//! ([`exports`]) before it is packaged. The archive is reproducible: fixed entry order,
+//! timestamps and permissions.
+
+mod exports;
+mod platform;
 
 use std::fs;
 use std::io::Write;
@@ -28,14 +36,12 @@ use std::process::{Command, ExitCode};
 
 use particle_drag_fmu::description::Description;
 use particle_drag_fmu::docs;
-use particle_drag_fmu::fmi2::EXPORTED;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::scene::{DEFAULT_SCENE_FILE, Scene};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// The glibc-portable target (manylinux2014 baseline).
-const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+use platform::Platform;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
@@ -55,76 +61,69 @@ fn with_venv(path: Option<std::ffi::OsString>) -> Option<std::ffi::OsString> {
     std::env::join_paths(std::iter::once(bin).chain(dirs)).ok()
 }
 
-fn build_library(plain: bool) -> Result<PathBuf, String> {
+/// Builds the linux64 library with the host toolchain (`--plain`).
+fn build_plain() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = Command::new(cargo);
-    // Run from the target directory, not the workspace: `zig env` reports its library
-    // directory relative to the working directory when that is an ancestor of it (a `.venv`
-    // inside the checkout), and cargo-zigbuild hands that relative path to bindgen, which runs
-    // elsewhere and then cannot find `stddef.h`.
-    let target = target_dir();
-    fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
-    cmd.current_dir(&target);
-    let manifest = root().join("Cargo.toml");
-    let so = if plain {
-        cmd.args(["build", "--release", "--package", "particle-drag-fmu", "--lib"]);
-        target_dir().join("release/libparticle_drag_fmu.so")
-    } else {
-        cmd.args(["zigbuild", "--release", "--package", "particle-drag-fmu", "--lib", "--target", PORTABLE_TARGET]);
-        target_dir().join("x86_64-unknown-linux-gnu/release/libparticle_drag_fmu.so")
-    };
-    cmd.arg("--manifest-path").arg(&manifest).env("CARGO_TARGET_DIR", &target);
-    // cargo-zigbuild and ziglang live in the project's venv (scripts/setup): found there without
-    // an activated venv, as a fresh shell after the set-up commands has none.
-    if let Some(path) = with_venv(std::env::var_os("PATH")) {
-        cmd.env("PATH", path);
-    }
-    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--package", "particle-drag-fmu", "--lib", "--manifest-path"])
+        .arg(root().join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", target_dir())
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err(if plain {
-            "cargo build failed".into()
-        } else {
-            "cargo zigbuild failed (is the venv with cargo-zigbuild and ziglang on PATH? see scripts/setup)".into()
-        });
+        return Err("cargo build failed".into());
     }
-    Ok(so)
+    Ok(target_dir().join("release/libparticle_drag_fmu.so"))
 }
 
-/// Refuses a library whose dynamic symbol table exports anything but the 34 fmi2 functions, or
-/// lacks one of them (a linker that ignored the version script, a dependency's `#[no_mangle]`).
-fn check_exports(so: &Path) -> Result<(), String> {
-    let out = Command::new("objdump")
-        .arg("-T")
-        .arg(so)
-        .output()
-        .map_err(|e| format!("cannot run objdump (binutils; see scripts/setup) on {}: {e}", so.display()))?;
-    if !out.status.success() {
-        return Err(format!("objdump -T {} failed: {}", so.display(), String::from_utf8_lossy(&out.stderr)));
-    }
-    let table = String::from_utf8_lossy(&out.stdout);
-    exports_verdict(&table).map_err(|why| format!("{}: {why}", so.display()))
+/// One platform's built and checked library.
+struct Library {
+    platform: Platform,
+    bytes: Vec<u8>,
 }
 
-/// Whether the `objdump -T` table `table` exports exactly [`EXPORTED`]: its defined symbols of
-/// any kind (functions, objects) in a section other than `*UND*`.
-fn exports_verdict(table: &str) -> Result<(), String> {
-    let mut exported: Vec<&str> = table
-        .lines()
-        .filter(|l| (l.contains(" DF ") || l.contains(" DO ")) && !l.contains("*UND*"))
-        .filter_map(|l| l.split_whitespace().last())
-        .collect();
-    exported.sort_unstable();
-    let extra: Vec<&str> = exported.iter().copied().filter(|s| !EXPORTED.contains(s)).collect();
-    let missing: Vec<&str> = EXPORTED.iter().copied().filter(|s| !exported.contains(s)).collect();
-    if extra.is_empty() && missing.is_empty() {
-        return Ok(());
+/// Builds and checks the library of every platform in `platforms` (all toolchains found first,
+/// so that a missing one stops the packaging before any build).
+fn build_libraries(platforms: &[Platform], plain: bool) -> Result<Vec<Library>, String> {
+    let built = if plain {
+        vec![(Platform::Linux64, build_plain()?)]
+    } else {
+        let mut tools = Vec::with_capacity(platforms.len());
+        for &platform in platforms {
+            let toolchain = platform.toolchain().map_err(|missing| {
+                format!(
+                    "{} cannot be built here: it needs {missing}. scripts/setup installs what it can; \
+                     `cargo xtask platforms` says what each platform needs, and --platforms= leaves one out",
+                    platform.name()
+                )
+            })?;
+            tools.push((platform, toolchain));
+        }
+        let mut built = Vec::with_capacity(tools.len());
+        for (platform, toolchain) in tools {
+            built.push((platform, platform.build(&toolchain)?));
+        }
+        built
+    };
+    built
+        .into_iter()
+        .map(|(platform, path)| {
+            exports::check(platform, &path)?;
+            let bytes = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            Ok(Library { platform, bytes })
+        })
+        .collect()
+}
+
+/// Prints which platforms this machine can build, and what each other one needs.
+fn report_platforms() -> Result<(), String> {
+    for platform in Platform::ALL {
+        match platform.toolchain() {
+            Ok(_) => println!("{:<9} ok", platform.name()),
+            Err(missing) => println!("{:<9} missing {missing}", platform.name()),
+        }
     }
-    Err(format!(
-        "must export exactly the {} fmi2 functions, but also exports [{}] and lacks [{}]",
-        EXPORTED.len(),
-        extra.join(", "),
-        missing.join(", ")
-    ))
+    Ok(())
 }
 
 /// Writes `entries` (archive path, bytes) as a reproducible zip.
@@ -181,30 +180,50 @@ fn load_all(paths: &[PathBuf]) -> Result<Vec<Loaded>, String> {
     Ok(loaded)
 }
 
-/// Writes the FMU of a loaded scene around the shared library `library`.
-fn package_scene(loaded: Loaded, library: &[u8], plain: bool) -> Result<PathBuf, String> {
+/// Writes the FMUs of a loaded scene around `libraries`: `<Name>.fmu` with every platform but
+/// ARM Linux, and `<Name>-aarch64.fmu` with that one (when it was built).
+fn package_scene(loaded: Loaded, libraries: &[Library], plain: bool) -> Result<Vec<PathBuf>, String> {
     let Loaded { scene, layout, description } = loaded;
-    let entries = vec![
+    let common = vec![
         ("modelDescription.xml".to_string(), description.xml.as_bytes().to_vec()),
-        (format!("binaries/linux64/{}.so", layout.name), library.to_vec()),
         ("documentation/index.html".to_string(), docs::index_html(&layout, &description).into_bytes()),
         ("resources/scene.toml".to_string(), scene.text.into_bytes()),
     ];
-    let dir = target_dir().join(if plain { "fmu-plain" } else { "fmu" });
-    fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let fmu = dir.join(format!("{}.fmu", layout.name));
-    write_zip(&fmu, &entries)?;
-    Ok(fmu)
+    let mut written = Vec::new();
+    for suffix in ["", Platform::Aarch64.fmu_suffix()] {
+        let mut entries = common.clone();
+        for library in libraries.iter().filter(|l| l.platform.fmu_suffix() == suffix) {
+            let p = library.platform;
+            entries.push((
+                format!("binaries/{}/{}.{}", p.fmi_folder(), layout.name, p.extension()),
+                library.bytes.clone(),
+            ));
+        }
+        if entries.len() == common.len() {
+            continue;
+        }
+        let folder = match (plain, suffix.is_empty()) {
+            (true, _) => "fmu-plain",
+            (false, true) => "fmu",
+            (false, false) => "fmu-aarch64",
+        };
+        let dir = target_dir().join(folder);
+        fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+        let fmu = dir.join(format!("{}{suffix}.fmu", layout.name));
+        write_zip(&fmu, &entries)?;
+        written.push(fmu);
+    }
+    Ok(written)
 }
 
-/// Builds the library once and packages every scene in `paths` (all checked before the build).
-fn package(paths: &[PathBuf], plain: bool) -> Result<(), String> {
+/// Builds the libraries once and packages every scene in `paths` (all checked before the build).
+fn package(paths: &[PathBuf], platforms: &[Platform], plain: bool) -> Result<(), String> {
     let scenes = load_all(paths)?;
-    let so = build_library(plain)?;
-    check_exports(&so)?;
-    let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let libraries = build_libraries(platforms, plain)?;
     for loaded in scenes {
-        println!("wrote {}", package_scene(loaded, &library, plain)?.display());
+        for fmu in package_scene(loaded, &libraries, plain)? {
+            println!("wrote {}", fmu.display());
+        }
     }
     Ok(())
 }
@@ -246,13 +265,33 @@ fn write_descriptions() -> Result<(), String> {
     Ok(())
 }
 
+/// The platforms of `--platforms=a,b` (every platform without it; with `available`, every one
+/// this machine can build, and a line for each other).
+fn platforms_arg(args: &[String]) -> Result<Vec<Platform>, String> {
+    match args.iter().find_map(|a| a.strip_prefix("--platforms=")) {
+        None => Ok(Platform::ALL.to_vec()),
+        Some("available") => Ok(Platform::ALL
+            .into_iter()
+            .filter(|p| match p.toolchain() {
+                Ok(_) => true,
+                Err(missing) => {
+                    eprintln!("xtask: {} not built: it needs {missing}", p.name());
+                    false
+                }
+            })
+            .collect()),
+        Some(list) => list.split(',').map(Platform::named).collect(),
+    }
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let plain = args.iter().any(|a| a == "--plain");
     let files: Vec<PathBuf> = args.iter().skip(1).filter(|a| !a.starts_with("--")).map(PathBuf::from).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("package") => package(&[root().join(DEFAULT_SCENE_FILE)], plain),
-        Some("scene") if !files.is_empty() => package(&files, plain),
+    let result = platforms_arg(&args).and_then(|platforms| match args.first().map(String::as_str) {
+        Some("package") => package(&[root().join(DEFAULT_SCENE_FILE)], &platforms, plain),
+        Some("scene") if !files.is_empty() => package(&files, &platforms, plain),
+        Some("platforms") => report_platforms(),
         Some("description") => write_descriptions(),
         Some("effects") => {
             print!("{}", docs::effect_table_markdown());
@@ -262,46 +301,15 @@ fn main() -> ExitCode {
             let path = files.first().cloned().unwrap_or_else(|| root().join(DEFAULT_SCENE_FILE));
             load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
         }
-        _ => Err(
-            "usage: cargo xtask package [--plain] | scene FILE... [--plain] | description | variables [FILE] | effects"
-                .into(),
-        ),
-    };
+        _ => Err("usage: cargo xtask package [--plain] [--platforms=P,...] | scene FILE... [--plain] \
+                  [--platforms=P,...] | platforms | description | variables [FILE] | effects"
+            .into()),
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// An `objdump -T` table of a library exporting `names` (and importing two libc symbols).
-    fn table(names: &[&str]) -> String {
-        let mut t = String::from("\nlibx.so:     file format elf64-x86-64\n\nDYNAMIC SYMBOL TABLE:\n");
-        t += "0000000000000000      DF *UND*\t0000000000000000 (GLIBC_2.2.5) free\n";
-        t += "0000000000000000  w   D  *UND*\t0000000000000000  Base        __gmon_start__\n";
-        for (i, n) in names.iter().enumerate() {
-            t += &format!("{:016x} g    DF .text\t0000000000000006  Base        {n}\n", 0x11000 + 16 * i);
-        }
-        t
-    }
-
-    #[test]
-    fn the_34_functions_pass_and_anything_more_or_less_is_refused_by_name() {
-        assert_eq!(exports_verdict(&table(&EXPORTED)), Ok(()));
-        let mut more = EXPORTED.to_vec();
-        more.push("callback_log");
-        let e = exports_verdict(&table(&more)).unwrap_err();
-        assert!(e.contains("also exports [callback_log] and lacks []"), "{e}");
-        let e = exports_verdict(&table(&EXPORTED[1..])).unwrap_err();
-        assert!(e.contains("lacks [fmi2GetTypesPlatform]"), "{e}");
-        // An exported data object counts too.
-        let object = table(&EXPORTED) + "0000000000020000 g    DO .data\t0000000000000008  Base        some_table\n";
-        assert!(exports_verdict(&object).unwrap_err().contains("[some_table]"));
     }
 }
