@@ -660,6 +660,7 @@ def study(plant: Plant, settings: Settings, out: pathlib.Path, workdir: pathlib.
 
 def plot(results: dict, path: pathlib.Path) -> pathlib.Path:
     plt = pyplot()
+    from matplotlib.lines import Line2D
     from matplotlib.ticker import NullFormatter
 
     fig, axes = plt.subplots(2, 3, figsize=(16, 9.5), constrained_layout=True)
@@ -745,10 +746,14 @@ def plot(results: dict, path: pathlib.Path) -> pathlib.Path:
             ax.plot(w, e, markers[h], color=line.get_color())
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.yaxis.set_minor_formatter(NullFormatter())
-    legend = ", ".join(f"{markers[h]} {h * 1e3:g} ms" for h in steps)
     ax.set(xlabel="wall time of the coupled run [s]", ylabel="mean |U - U_ref| [m/s]",
-           title=f"(f) Coupling step x solver.method, semi-implicit\n(h: {legend})")
-    ax.legend(fontsize=8)
+           title="(f) Coupling step x solver.method, semi-implicit")
+    # One legend row per method (its colour) and one per communication step (its marker).
+    handles, labels = ax.get_legend_handles_labels()
+    for h in steps:
+        handles.append(Line2D([], [], ls="none", marker=markers[h], color="gray"))
+        labels.append(f"h = {h * 1e3:g} ms")
+    ax.legend(handles, labels, fontsize=7)
 
     fig.suptitle("A riser's gas (RiserGas, pythonfmu) coupled both ways with a particle cloud (CoupledRiserCloud)")
     save_figure(fig, path, dpi=100)

@@ -217,7 +217,8 @@ def write_plot(path: pathlib.Path, experiment: Experiment, measured, fit: Fit, g
         ax_res.plot(t, fit.residuals[:, k] * 1e3, "o-", ms=3, lw=0.8, color=color, label=f"{c} residual")
     for sign in (-1, 1):
         ax_res.axhline(sign * 2 * fit.residual_sd * 1e3, color="k", ls=":", lw=1)
-    ax_res.set(xlabel="time [s]", ylabel="fit - measured [mm]", title="Residuals (dotted: +-2 s)")
+    sigma = f"{fit.residual_sd * 1e3:.3g} mm"
+    ax_res.set(xlabel="time [s]", ylabel="fit - measured [mm]", title=f"Residuals (dotted: +-2 sigma, sigma = {sigma})")
     ax_res.legend(fontsize=8)
     for ax in (ax_path, ax_res):
         ax.grid(True, alpha=0.3)

@@ -5,7 +5,9 @@ Any FMU built by `cargo xtask scene examples/scenes/<file>.toml` works: the scri
 outputs the scene has from the model description, simulates the default experiment (or
 --stop-time/--step), and writes <out>/<Name>.csv (time and every output) and <out>/<Name>.png
 (the trajectory in the x-z plane, the velocity and, where the scene has them, the Reynolds number
-and the drag force over time).
+and the drag force over time, on a logarithmic time axis: a particle's transient takes
+milliseconds, its approach to the terminal velocity seconds). The output interval is the
+experiment's step or 1/2000 of the run, whichever is shorter, so that the transient is sampled.
 
     python examples/simulate_scene.py target/fmu/BubbleInWater.fmu [--out out] [--stop-time 1] [--step 0.01]
 """
@@ -31,7 +33,7 @@ def main() -> None:
     name = md.coSimulation.modelIdentifier
     experiment = md.defaultExperiment
     stop = args.stop_time if args.stop_time is not None else float(experiment.stopTime)
-    step = args.step if args.step is not None else float(experiment.stepSize)
+    step = args.step if args.step is not None else min(float(experiment.stepSize), stop / 2000)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     result = simulate_fmu(str(args.fmu), stop_time=stop, output_interval=step, output=outputs)
 
@@ -54,24 +56,30 @@ def plot(result: np.ndarray, outputs: list[str], name: str, description: str, pa
     t = result["time"]
     panels = []
     if "particle.position.x" in outputs:
-        panels.append(("path", "x [m]", "z [m]"))
+        panels.append(("path", "x [m]", "z [m]", "path in the x-z plane"))
     if "particle.velocity.x" in outputs:
-        panels.append(("velocity", "t [s]", "velocity [m/s]"))
+        panels.append(("velocity", "t [s]", "velocity [m/s]", "velocity"))
     if "particle.reynolds" in outputs:
-        panels.append(("reynolds", "t [s]", "Re"))
+        panels.append(("reynolds", "t [s]", "Re", "particle Reynolds number"))
     if "particle.drag_force.x" in outputs:
-        panels.append(("drag", "t [s]", "drag force [N]"))
+        panels.append(("drag", "t [s]", "drag force [N]", "drag force"))
+    # Over time on a log axis from the first sample after the start (the transient is there).
+    later = t > 0
     fig, axes = plt.subplots(1, max(len(panels), 1), figsize=(4.2 * max(len(panels), 1), 3.6), squeeze=False)
-    for ax, (kind, xlabel, ylabel) in zip(axes[0], panels, strict=False):
+    for letter, ax, (kind, xlabel, ylabel, title) in zip("abcd", axes[0], panels, strict=False):
         if kind == "path":
             ax.plot(result["particle.position.x"], result["particle.position.z"])
         elif kind == "reynolds":
-            ax.plot(t, result["particle.reynolds"])
+            ax.plot(t[later], result["particle.reynolds"][later])
         else:
             stem = "particle.velocity" if kind == "velocity" else "particle.drag_force"
             for axis in "xyz":
-                ax.plot(t, result[f"{stem}.{axis}"], label=axis)
+                ax.plot(t[later], result[f"{stem}.{axis}"][later], label=axis)
             ax.legend()
+        if kind != "path":
+            ax.set_xscale("log")
+            xlabel += " (log scale)"
+        ax.set_title(f"({letter}) {title}", fontsize=9)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)

@@ -140,3 +140,20 @@ fn cloud_threads_is_an_integer_parameter_whose_range_the_scene_is_held_to() {
     let layout = Layout::build(&Scene::parse("p.toml", "[model]\nname = \"P\"\n").unwrap()).unwrap();
     assert_eq!(layout.find("cloud.threads"), None);
 }
+
+#[test]
+fn a_scene_without_a_description_is_described_by_what_moves_and_what_acts() {
+    let describe = |text: &str| Layout::build(&Scene::parse("d.toml", text).unwrap()).unwrap().description;
+    let sphere = describe("[model]\nname = \"A\"\n[effects.gravity]\n");
+    assert_eq!(sphere, "A solid sphere in a uniform fluid (schiller naumann drag, gravity); scene A");
+    let cloud = describe("[model]\nname = \"B\"\n[cloud]\ncount = 12\n");
+    assert_eq!(cloud, "A cloud of 12 solid-sphere parcels in a uniform fluid (schiller naumann drag); scene B");
+    let fed = describe(
+        "[model]\nname = \"C\"\n[cloud]\ncount = 40\ninitial = 0\n[cloud.domain]\nmin = [0.0, 0.0, 0.0]\n\
+         max = [1.0, 1.0, 1.0]\nfaces = [\"top\"]\n[cloud.injection]\nmass_flow = 0.0\nparcel_mass = 1e-6\n\
+         position = [0.5, 0.5, 0.1]\nvelocity = [0.0, 0.0, 0.0]\n",
+    );
+    assert!(fed.starts_with("A fed cloud of up to 40 solid-sphere parcels in a uniform fluid"), "{fed}");
+    let given = describe("[model]\nname = \"D\"\ndescription = \"mine\"\n[cloud]\ncount = 3\n");
+    assert_eq!(given, "mine");
+}

@@ -506,11 +506,18 @@ fn declare_effect(b: &mut Builder, effect: &DeclaredEffect) -> Result<EffectVari
     Ok(EffectVariables { kind: effect.kind, switch, parameters: first..b.variables.len() as u32 })
 }
 
-/// A one-line description of a scene that does not give its own: the drag law and the effects,
-/// in their list's order.
+/// A one-line description of a scene that does not give its own: what moves (a sphere, a cloud
+/// of parcels, a fed cloud), the drag law and the effects, in their list's order.
 fn describe(scene: &Scene) -> String {
     let e = &scene.effects;
     let mut acting = vec![format!("{} drag", e.drag.name().replace('_', " "))];
     acting.extend(e.declared.iter().map(|d| d.kind.spec().title.to_string()));
-    format!("A solid sphere in a uniform fluid ({}); scene {}", acting.join(", "), scene.name)
+    let body = match &scene.cloud {
+        None => "A solid sphere".to_string(),
+        Some(cloud) if cloud.injection.is_some() => {
+            format!("A fed cloud of up to {} solid-sphere parcels", cloud.count)
+        }
+        Some(cloud) => format!("A cloud of {} solid-sphere parcels", cloud.count),
+    };
+    format!("{body} in a uniform fluid ({}); scene {}", acting.join(", "), scene.name)
 }
