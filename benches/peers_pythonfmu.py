@@ -5,7 +5,7 @@ does it in a temporary directory). pythonfmu ships its FMI export library prebui
 (``binaries/linux64/*.so``); no C compiler is needed. The FMU runs this file in the Python of the
 process that loads it (fmpy's), so numpy and scipy must be importable there.
 
-The equations are written here again, in plain Python floats, from the README's physics (not from
+The equations are written here again, in plain Python floats, from the physics of docs/physics.md (not from
 the Rust code nor from particle_drag_reference): Schiller-Naumann drag, optionally divided by the
 Cunningham factor, gravity and buoyancy,
 

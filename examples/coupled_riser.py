@@ -81,7 +81,7 @@ G = 9.80665
 
 EXPLICIT, SEMI_IMPLICIT = 1, 2
 COUPLINGS = {"explicit": EXPLICIT, "semi-implicit": SEMI_IMPLICIT}
-#: solver.method items (README "The integrators"); read from the model description where it declares them.
+#: solver.method items (docs/integrators.md); read from the model description where it declares them.
 METHOD_ITEMS = {"exponential_rosenbrock": 1, "exponential_euler": 2, "velocity_verlet": 3, "explicit_euler": 4,
                 "rk4": 5, "dopri5": 6, "exponential_rosenbrock_43": 7}
 #: A run whose gas speed leaves [-DIVERGED, DIVERGED] x the no-load speed has diverged.
@@ -761,7 +761,7 @@ def plot(results: dict, path: pathlib.Path) -> pathlib.Path:
 
 
 def write_tables(results: dict, path: pathlib.Path) -> pathlib.Path:
-    """The README's tables (Markdown) from this run's results, with the machine and the date."""
+    """The tables of docs/workflows.md (Markdown) from this run's results, with the machine and the date."""
     import platform
 
     fm, lc, difference = results["masters"]

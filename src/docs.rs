@@ -1,4 +1,4 @@
-//! Human-readable documentation generated from a scene's variable layout: the README's variable
+//! Human-readable documentation generated from a scene's variable layout: the docs' variable
 //! table and the FMU's `documentation/index.html`.
 
 use crate::decimal::Decimal;
@@ -34,7 +34,7 @@ fn unit(v: &Variable) -> &'static str {
     v.unit.map_or("", |u| u.symbol())
 }
 
-/// The variable table of `layout` as Markdown, for the README (a test keeps the README's copy
+/// The variable table of `layout` as Markdown, for the docs (a test keeps docs/fmi.md's copy
 /// of the default scene's table equal).
 pub fn variable_table_markdown(layout: &Layout) -> String {
     let mut out =
@@ -57,7 +57,7 @@ pub fn variable_table_markdown(layout: &Layout) -> String {
 }
 
 /// The scene keys of every effect as a Markdown table, from what each effect declares of
-/// itself (a test keeps the README's copy equal).
+/// itself (a test keeps docs/physics.md's copy equal).
 pub fn effect_table_markdown() -> String {
     let mut out = String::from("| table | keys | force | variables |\n|---|---|---|---|\n");
     for kind in EffectKind::ALL {

@@ -1,5 +1,5 @@
 //! The generated model descriptions of the default scene and of every example scene: typed round
-//! trip through fmi-schema, the checked-in copies, the README's variable table and the GUID.
+//! trip through fmi-schema, the checked-in copies, the docs' variable table and the GUID.
 
 use std::path::{Path, PathBuf};
 
@@ -244,18 +244,18 @@ fn strip_attribute(line: &str, name: &str) -> String {
 }
 
 #[test]
-fn readme_variable_table_equals_the_generated_one() {
+fn the_docs_variable_table_equals_the_generated_one() {
     assert!(
-        root_file("README.md").contains(&variable_table_markdown(default_layout())),
-        "README.md's variable table is stale: paste the output of `cargo xtask variables`"
+        root_file("docs/fmi.md").contains(&variable_table_markdown(default_layout())),
+        "docs/fmi.md's variable table is stale: paste the output of `cargo xtask variables`"
     );
 }
 
 #[test]
-fn readme_effect_table_equals_the_one_the_effects_declare() {
+fn the_docs_effect_table_equals_the_one_the_effects_declare() {
     assert!(
-        root_file("README.md").contains(&effect_table_markdown()),
-        "README.md's effect table is stale: paste the output of `cargo xtask effects`"
+        root_file("docs/physics.md").contains(&effect_table_markdown()),
+        "docs/physics.md's effect table is stale: paste the output of `cargo xtask effects`"
     );
 }
 

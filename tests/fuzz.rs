@@ -574,7 +574,7 @@ impl Harness {
             return Want::Is(FATAL);
         }
         let m = &self.m;
-        // README: h must be > 0, t the FMU's time within 1e-9 relative (a NaN t is not), t + h not
+        // docs/fmi.md: h must be > 0, t the FMU's time within 1e-9 relative (a NaN t is not), t + h not
         // past stopTime; the inputs must be valid.
         let accepted = h.is_finite()
             && h > 0.0

@@ -21,7 +21,7 @@ Steps (all outputs under ``target/bench/``), one module each:
    with the same restarts and the same error measure as the Rust rows.
 4. ``analysis``: each method's work-precision curve, the cheapest method at an error and its
    ratio to the next, the speed-up over velocity_verlet (``speedup_vs_lammps``) and the
-   exponential-Rosenbrock goals: the numbers the README quotes.
+   exponential-Rosenbrock goals: the numbers docs/integrators.md quotes.
 5. ``report``: ``work_precision.csv`` (all rows plus ``speedup_vs_lammps``),
    ``work_precision.png`` (and, on a full run, ``docs/work_precision.png``: one log-log panel per
    scene) and ``summary.md`` (cheapest method per scene and error level, and the goals).

@@ -1,6 +1,6 @@
 """Step 4 of the study: the numbers. Work-precision curves, the cheapest method at an error
 level, its ratio to the next, the speed-up over velocity_verlet and the exponential-Rosenbrock
-goals, i.e. everything the README quotes from summary.md.
+goals, i.e. everything docs/integrators.md quotes from summary.md.
 
 Pure functions of the rows (no I/O, no timing): tests/python/test_bench_analysis.py checks them
 on small hand-made inputs.
@@ -28,7 +28,7 @@ GOAL_SPEEDUP_ERROR = 1e-8
 GOAL_RATIO_ERRORS = [10.0**-e for e in range(3, 11)]
 GOAL_RATIO = 1.5
 #: Costs are single timings on a shared machine: a cheapest method less than this factor
-#: cheaper than the next is a tie within the timing noise (the README's "within ~10%").
+#: cheaper than the next is a tie within the timing noise (docs/integrators.md's "within ~10%").
 NOISE_RATIO = 1.1
 
 

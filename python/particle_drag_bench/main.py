@@ -75,7 +75,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     report.plot(rows, selected, metric, PLOT_PATH)
     written = [COMBINED_CSV, PLOT_PATH, SUMMARY_PATH]
     if not args.quick:
-        # Only a full run replaces the plot the README shows.
+        # Only a full run replaces the plot docs/integrators.md shows.
         DOCS_PLOT_PATH.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(PLOT_PATH, DOCS_PLOT_PATH)
         written.append(DOCS_PLOT_PATH)

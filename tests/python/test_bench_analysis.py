@@ -1,5 +1,5 @@
 """Unit tests of the work-precision study's analysis (python/particle_drag_bench/analysis.py):
-the numbers the README quotes from target/bench/summary.md.
+the numbers docs/integrators.md quotes from target/bench/summary.md.
 
 Every input is a small hand-made set of rows or curves, and every expected value is worked out
 by hand in the test (no FMU, no timing, no scipy run). Costs are in seconds per simulated

@@ -58,7 +58,7 @@ def gas_parameters(gas_fmu) -> dict:
 
 
 def gas_force(p: dict, u: float) -> float:
-    """A dp0 (1 - Q|Q|/Q_max^2) - A f (L/D) rho_g U|U|/2, Q = A U, written from the README's equations."""
+    """A dp0 (1 - Q|Q|/Q_max^2) - A f (L/D) rho_g U|U|/2, Q = A U, written from the equations of docs/workflows.md."""
     a = math.pi * p["diameter"] ** 2 / 4.0
     q = a * u / p["fan.q_max"]
     fan = a * p["fan.dp0"] * (1.0 - q * abs(q))
