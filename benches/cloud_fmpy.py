@@ -123,8 +123,9 @@ def build(directory: pathlib.Path) -> dict[str, pathlib.Path]:
                           text=True)
     if done.returncode != 0:
         sys.exit(f"cargo xtask scene failed:\n{done.stdout}\n{done.stderr}")
+    # Each scene's main FMU (the ARM Linux one, <Name>-aarch64.fmu, is written beside it).
     written = [pathlib.Path(line.removeprefix("wrote ").strip()) for line in done.stdout.splitlines()
-               if line.startswith("wrote ")]
+               if line.startswith("wrote ") and not line.strip().endswith("-aarch64.fmu")]
     print(f"built {', '.join(p.name for p in written)} in {time.perf_counter() - started:.0f} s")
     return {p.stem: p for p in written}
 

@@ -185,7 +185,9 @@ def build_cloud_fmus(scenes: list[pathlib.Path]) -> list[pathlib.Path]:
         env["PATH"] = f"{venv_bin}{os.pathsep}{env.get('PATH', '')}"
     done = subprocess.run(["cargo", "xtask", "scene", *map(str, scenes)], cwd=REPO, env=env, capture_output=True,
                           text=True)
-    written = [line.removeprefix("wrote ").strip() for line in done.stdout.splitlines() if line.startswith("wrote ")]
+    # Each scene's main FMU (the ARM Linux one, <Name>-aarch64.fmu, is written beside it).
+    written = [line.removeprefix("wrote ").strip() for line in done.stdout.splitlines()
+               if line.startswith("wrote ") and not line.strip().endswith("-aarch64.fmu")]
     if done.returncode != 0 or len(written) != len(scenes):
         raise RuntimeError(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}{done.stderr}")
     return [pathlib.Path(w) for w in written]

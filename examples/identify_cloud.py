@@ -97,7 +97,9 @@ def build_fmu(scene: pathlib.Path = SCENE_FILE) -> pathlib.Path:
     if venv_bin.is_dir():
         env["PATH"] = f"{venv_bin}{os.pathsep}{env.get('PATH', '')}"
     done = subprocess.run(["cargo", "xtask", "scene", str(scene)], cwd=REPO, env=env, capture_output=True, text=True)
-    written = [line.removeprefix("wrote ").strip() for line in done.stdout.splitlines() if line.startswith("wrote ")]
+    # Each scene's main FMU (the ARM Linux one, <Name>-aarch64.fmu, is written beside it).
+    written = [line.removeprefix("wrote ").strip() for line in done.stdout.splitlines()
+               if line.startswith("wrote ") and not line.strip().endswith("-aarch64.fmu")]
     if done.returncode != 0 or len(written) != 1:
         raise RuntimeError(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}{done.stderr}")
     return pathlib.Path(written[0])

@@ -27,7 +27,7 @@ LINK = re.compile(r"\]\(([^)\s]+)\)")
 CODE = re.compile(r"`([^`\n]+)`")
 PATH = re.compile(r"(?<![\w./-])((?:scripts|examples|tests|src|benches|docs|xtask|python|modelDescription|test-support)"
                   r"/[\w./*-]*[\w*/])")
-XTASK_COMMANDS = {"package", "scene", "platforms", "description", "variables", "effects"}
+XTASK_COMMANDS = {"package", "scene", "platforms", "libraries", "description", "variables", "effects"}
 
 
 def pages() -> list[pathlib.Path]:
@@ -52,7 +52,8 @@ def code_spans(text: str) -> list[tuple[int, str]]:
             fenced = not fenced
             continue
         if fenced:
-            spans.append((number, line))
+            # A shell comment is prose: only the command before it names things.
+            spans.append((number, line.split(" # ")[0]))
         else:
             spans.extend((number, span) for span in CODE.findall(line))
     return spans

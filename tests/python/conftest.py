@@ -117,8 +117,9 @@ def package_scenes(files) -> list[tuple[pathlib.Path, dict, pathlib.Path]]:
     done = xtask_scene(*files)
     if done.returncode != 0:
         pytest.fail(f"cargo xtask scene failed (exit {done.returncode}):\n{done.stdout}\n{done.stderr}", pytrace=False)
+    # The main FMU of each scene (xtask writes the ARM Linux one, <Name>-aarch64.fmu, beside it).
     written = [pathlib.Path(line.removeprefix("wrote ").strip()) for line in done.stdout.splitlines()
-               if line.startswith("wrote ")]
+               if line.startswith("wrote ") and not line.strip().endswith("-aarch64.fmu")]
     assert len(written) == len(files), done.stdout
     packaged = []
     for file, fmu in zip(files, written, strict=True):

@@ -7,7 +7,9 @@ use std::process::Command;
 
 use particle_drag_fmu::fmi2::EXPORTED;
 
-use crate::platform::Platform;
+use particle_drag_packaging::Platform;
+
+use crate::platform;
 
 /// The DLLs a Windows FMU may import: Windows' own (no MinGW runtime DLL, no MSVC runtime).
 const WINDOWS_SYSTEM_DLLS: [&str; 8] = [
@@ -44,7 +46,7 @@ pub fn check(platform: Platform, library: &Path) -> Result<(), String> {
             }
         }
         Platform::Darwin64 => {
-            for (arch, min) in Platform::macos_minimum() {
+            for (arch, min) in platform::macos_minimum() {
                 let arch = if arch == "aarch64" { "arm64" } else { arch };
                 let flag = format!("--arch={arch}");
                 let trie = run(llvm_objdump(), &["--macho", &flag, "--exports-trie"], library)?;

@@ -5,6 +5,8 @@
 //! cargo xtask scene FILE... [--plain] [--platforms=P,...]  build each scene file into target/fmu/<model name>.fmu
 //!                                                          (FILE relative to the current directory)
 //! cargo xtask platforms                   say which platforms this machine can build, and what the others need
+//! cargo xtask libraries [--out=DIR]       build and check every platform's library into DIR (target/libraries),
+//!                                         for the particle-drag-fmu command (scripts/wheel)
 //! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
 //! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
 //! cargo xtask effects                     print the effects' scene keys (Markdown, from their specs)
@@ -30,18 +32,13 @@ mod exports;
 mod platform;
 
 use std::fs;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use particle_drag_fmu::description::Description;
 use particle_drag_fmu::docs;
 use particle_drag_fmu::model::layout::Layout;
-use particle_drag_fmu::scene::{DEFAULT_SCENE_FILE, Scene};
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipWriter};
-
-use platform::Platform;
+use particle_drag_fmu::scene::DEFAULT_SCENE_FILE;
+use particle_drag_packaging::{Library, Loaded, Platform};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
@@ -76,12 +73,6 @@ fn build_plain() -> Result<PathBuf, String> {
     Ok(target_dir().join("release/libparticle_drag_fmu.so"))
 }
 
-/// One platform's built and checked library.
-struct Library {
-    platform: Platform,
-    bytes: Vec<u8>,
-}
-
 /// Builds and checks the library of every platform in `platforms` (all toolchains found first,
 /// so that a missing one stops the packaging before any build).
 fn build_libraries(platforms: &[Platform], plain: bool) -> Result<Vec<Library>, String> {
@@ -90,7 +81,7 @@ fn build_libraries(platforms: &[Platform], plain: bool) -> Result<Vec<Library>, 
     } else {
         let mut tools = Vec::with_capacity(platforms.len());
         for &platform in platforms {
-            let toolchain = platform.toolchain().map_err(|missing| {
+            let toolchain = platform::toolchain(platform).map_err(|missing| {
                 format!(
                     "{} cannot be built here: it needs {missing}. scripts/setup installs what it can; \
                      `cargo xtask platforms` says what each platform needs, and --platforms= leaves one out",
@@ -101,7 +92,7 @@ fn build_libraries(platforms: &[Platform], plain: bool) -> Result<Vec<Library>, 
         }
         let mut built = Vec::with_capacity(tools.len());
         for (platform, toolchain) in tools {
-            built.push((platform, platform.build(&toolchain)?));
+            built.push((platform, platform::build(platform, &toolchain)?));
         }
         built
     };
@@ -118,46 +109,12 @@ fn build_libraries(platforms: &[Platform], plain: bool) -> Result<Vec<Library>, 
 /// Prints which platforms this machine can build, and what each other one needs.
 fn report_platforms() -> Result<(), String> {
     for platform in Platform::ALL {
-        match platform.toolchain() {
+        match platform::toolchain(platform) {
             Ok(_) => println!("{:<9} ok", platform.name()),
             Err(missing) => println!("{:<9} missing {missing}", platform.name()),
         }
     }
     Ok(())
-}
-
-/// Writes `entries` (archive path, bytes) as a reproducible zip.
-fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
-    let file = fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default())
-        .unix_permissions(0o644);
-    let mut sorted: Vec<_> = entries.iter().collect();
-    sorted.sort_by(|a, b| a.0.cmp(&b.0));
-    for (name, bytes) in sorted {
-        zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
-        zip.write_all(bytes).map_err(|e| e.to_string())?;
-    }
-    zip.finish().map_err(|e| e.to_string())?;
-    Ok(())
-}
-
-/// The scene in `path` (relative to the workspace or absolute), with its layout and description.
-fn load(path: &Path) -> Result<(Scene, Layout, Description), String> {
-    let text = fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let scene = Scene::parse(&path.display().to_string(), &text).map_err(|e| e.to_string())?;
-    let layout = Layout::build(&scene).map_err(|e| e.to_string())?;
-    let description = Description::of(&layout);
-    Ok((scene, layout, description))
-}
-
-/// A scene loaded from its file, with its layout and description.
-struct Loaded {
-    scene: Scene,
-    layout: Layout,
-    description: Description,
 }
 
 /// Loads every scene in `paths`, refusing two with one model name: their FMUs and descriptions
@@ -166,64 +123,46 @@ fn load_all(paths: &[PathBuf]) -> Result<Vec<Loaded>, String> {
     let mut seen = std::collections::BTreeMap::new();
     let mut loaded = Vec::with_capacity(paths.len());
     for path in paths {
-        let (scene, layout, description) = load(path)?;
-        if let Some(first) = seen.insert(layout.name.clone(), path.clone()) {
+        let scene = Loaded::read(path)?;
+        if let Some(first) = seen.insert(scene.name().to_string(), path.clone()) {
             return Err(format!(
                 "{} and {} both name the model {}: one would overwrite the other's FMU",
                 first.display(),
                 path.display(),
-                layout.name
+                scene.name()
             ));
         }
-        loaded.push(Loaded { scene, layout, description });
+        loaded.push(scene);
     }
     Ok(loaded)
-}
-
-/// Writes the FMUs of a loaded scene around `libraries`: `<Name>.fmu` with every platform but
-/// ARM Linux, and `<Name>-aarch64.fmu` with that one (when it was built).
-fn package_scene(loaded: Loaded, libraries: &[Library], plain: bool) -> Result<Vec<PathBuf>, String> {
-    let Loaded { scene, layout, description } = loaded;
-    let common = vec![
-        ("modelDescription.xml".to_string(), description.xml.as_bytes().to_vec()),
-        ("documentation/index.html".to_string(), docs::index_html(&layout, &description).into_bytes()),
-        ("resources/scene.toml".to_string(), scene.text.into_bytes()),
-    ];
-    let mut written = Vec::new();
-    for suffix in ["", Platform::Aarch64.fmu_suffix()] {
-        let mut entries = common.clone();
-        for library in libraries.iter().filter(|l| l.platform.fmu_suffix() == suffix) {
-            let p = library.platform;
-            entries.push((
-                format!("binaries/{}/{}.{}", p.fmi_folder(), layout.name, p.extension()),
-                library.bytes.clone(),
-            ));
-        }
-        if entries.len() == common.len() {
-            continue;
-        }
-        let folder = match (plain, suffix.is_empty()) {
-            (true, _) => "fmu-plain",
-            (false, true) => "fmu",
-            (false, false) => "fmu-aarch64",
-        };
-        let dir = target_dir().join(folder);
-        fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-        let fmu = dir.join(format!("{}{suffix}.fmu", layout.name));
-        write_zip(&fmu, &entries)?;
-        written.push(fmu);
-    }
-    Ok(written)
 }
 
 /// Builds the libraries once and packages every scene in `paths` (all checked before the build).
 fn package(paths: &[PathBuf], platforms: &[Platform], plain: bool) -> Result<(), String> {
     let scenes = load_all(paths)?;
     let libraries = build_libraries(platforms, plain)?;
-    for loaded in scenes {
-        for fmu in package_scene(loaded, &libraries, plain)? {
-            println!("wrote {}", fmu.display());
+    for scene in scenes {
+        for fmu in scene.fmus(&libraries) {
+            let folder = match (plain, fmu.aarch64) {
+                (true, _) => "fmu-plain",
+                (false, false) => "fmu",
+                (false, true) => "fmu-aarch64",
+            };
+            println!("wrote {}", fmu.write(&target_dir().join(folder))?.display());
         }
+    }
+    Ok(())
+}
+
+/// Builds and checks the library of every platform in `platforms` and writes each into `out`
+/// as `<platform>.<extension>`: what the `particle-drag-fmu` command embeds (scripts/wheel).
+fn write_libraries(platforms: &[Platform], out: &Path) -> Result<(), String> {
+    fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    for library in build_libraries(platforms, false)? {
+        let p = library.platform;
+        let file = out.join(format!("{}.{}", p.name(), p.extension()));
+        fs::write(&file, &library.bytes).map_err(|e| format!("{}: {e}", file.display()))?;
+        println!("wrote {}", file.display());
     }
     Ok(())
 }
@@ -272,7 +211,7 @@ fn platforms_arg(args: &[String]) -> Result<Vec<Platform>, String> {
         None => Ok(Platform::ALL.to_vec()),
         Some("available") => Ok(Platform::ALL
             .into_iter()
-            .filter(|p| match p.toolchain() {
+            .filter(|&p| match platform::toolchain(p) {
                 Ok(_) => true,
                 Err(missing) => {
                     eprintln!("xtask: {} not built: it needs {missing}", p.name());
@@ -292,6 +231,10 @@ fn main() -> ExitCode {
         Some("package") => package(&[root().join(DEFAULT_SCENE_FILE)], &platforms, plain),
         Some("scene") if !files.is_empty() => package(&files, &platforms, plain),
         Some("platforms") => report_platforms(),
+        Some("libraries") => {
+            let out = args.iter().find_map(|a| a.strip_prefix("--out=")).unwrap_or("target/libraries");
+            write_libraries(&platforms, Path::new(out))
+        }
         Some("description") => write_descriptions(),
         Some("effects") => {
             print!("{}", docs::effect_table_markdown());
@@ -299,10 +242,11 @@ fn main() -> ExitCode {
         }
         Some("variables") => {
             let path = files.first().cloned().unwrap_or_else(|| root().join(DEFAULT_SCENE_FILE));
-            load(&path).map(|(_, layout, _)| print!("{}", docs::variable_table_markdown(&layout)))
+            Loaded::read(&path).map(|scene| print!("{}", docs::variable_table_markdown(&scene.layout)))
         }
         _ => Err("usage: cargo xtask package [--plain] [--platforms=P,...] | scene FILE... [--plain] \
-                  [--platforms=P,...] | platforms | description | variables [FILE] | effects"
+                  [--platforms=P,...] | platforms | libraries [--platforms=P,...] [--out=DIR] | description | \
+                  variables [FILE] | effects"
             .into()),
     });
     match result {

@@ -20,178 +20,121 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{root, target_dir, with_venv};
+use particle_drag_packaging::Platform;
 
-/// A platform of the FMU's binaries.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Platform {
-    /// x86-64 Linux, glibc 2.17 or newer.
-    Linux64,
-    /// x86-64 Windows.
-    Win64,
-    /// macOS on x86-64 (10.12 or newer) and arm64 (11.0 or newer), one universal library.
-    Darwin64,
-    /// 64-bit ARM Linux, glibc 2.17 or newer: an FMU of its own.
-    Aarch64,
-}
+use crate::{root, target_dir, with_venv};
 
 /// The oldest macOS each architecture's library loads on (arm64 Macs start at 11.0).
 const MACOS_MIN: [(&str, &str); 2] = [("x86_64", "10.12"), ("aarch64", "11.0")];
 
-impl Platform {
-    /// Every platform, in build order.
-    pub const ALL: [Platform; 4] = [Platform::Linux64, Platform::Win64, Platform::Darwin64, Platform::Aarch64];
+/// The Rust targets built for `platform` (two for the universal macOS library).
+fn rust_targets(platform: Platform) -> &'static [&'static str] {
+    match platform {
+        Platform::Linux64 => &["x86_64-unknown-linux-gnu"],
+        Platform::Win64 => &["x86_64-pc-windows-gnu"],
+        Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+        Platform::Aarch64 => &["aarch64-unknown-linux-gnu"],
+    }
+}
 
-    /// The name `--platforms` takes and messages use.
-    pub fn name(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "linux64",
-            Platform::Win64 => "win64",
-            Platform::Darwin64 => "darwin64",
-            Platform::Aarch64 => "aarch64",
+/// The tools `platform`'s build needs, found, or what is missing and how to get it.
+pub fn toolchain(platform: Platform) -> Result<Toolchain, String> {
+    let sysroot = output("rustc", &["--print", "sysroot"]).map_err(|e| format!("rustc: {e}"))?;
+    for target in rust_targets(platform) {
+        if !Path::new(sysroot.trim()).join("lib/rustlib").join(target).is_dir() {
+            return Err(format!("Rust's standard library for {target} (rustup target add {target})"));
         }
     }
-
-    /// The platform named `name`.
-    pub fn named(name: &str) -> Result<Platform, String> {
-        Platform::ALL.into_iter().find(|p| p.name() == name).ok_or_else(|| {
-            let names: Vec<&str> = Platform::ALL.iter().map(|p| p.name()).collect();
-            format!("no platform {name:?} (platforms: {})", names.join(", "))
-        })
-    }
-
-    /// The folder under `binaries/` that holds this platform's library.
-    pub fn fmi_folder(self) -> &'static str {
-        match self {
-            Platform::Linux64 | Platform::Aarch64 => "linux64",
-            Platform::Win64 => "win64",
-            Platform::Darwin64 => "darwin64",
+    Ok(match platform {
+        Platform::Linux64 | Platform::Aarch64 => {
+            zig_lib()?;
+            Toolchain::Zig
         }
-    }
-
-    /// The library's file extension.
-    pub fn extension(self) -> &'static str {
-        match self {
-            Platform::Linux64 | Platform::Aarch64 => "so",
-            Platform::Win64 => "dll",
-            Platform::Darwin64 => "dylib",
+        Platform::Win64 => {
+            let gcc = "x86_64-w64-mingw32-gcc";
+            let include = output(gcc, &["-print-file-name=include"])
+                .map_err(|_| format!("{gcc} (Debian's gcc-mingw-w64-x86-64)"))?;
+            Toolchain::MinGw { gcc: gcc.into(), include: include.trim().into() }
         }
-    }
+        Platform::Darwin64 => Toolchain::Apple {
+            zig_lib: zig_lib()?,
+            ld64: first_found(&llvm_names("ld64.lld")).ok_or("ld64.lld (Debian's lld)")?,
+            lipo: first_found(&llvm_names("llvm-lipo")).ok_or("llvm-lipo (Debian's llvm)")?,
+        },
+    })
+}
 
-    /// What the FMU's file name adds to the model name: the ARM Linux FMU is `<Name>-aarch64.fmu`.
-    pub fn fmu_suffix(self) -> &'static str {
-        if self == Platform::Aarch64 { "-aarch64" } else { "" }
-    }
-
-    /// The Rust targets built for this platform (two for the universal macOS library).
-    fn rust_targets(self) -> &'static [&'static str] {
-        match self {
-            Platform::Linux64 => &["x86_64-unknown-linux-gnu"],
-            Platform::Win64 => &["x86_64-pc-windows-gnu"],
-            Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
-            Platform::Aarch64 => &["aarch64-unknown-linux-gnu"],
+/// Builds `platform`'s library with `tools` and returns its path.
+pub fn build(platform: Platform, tools: &Toolchain) -> Result<PathBuf, String> {
+    let library = |target: &str, file: &str| target_dir().join(target).join("release").join(file);
+    match (platform, tools) {
+        (Platform::Linux64 | Platform::Aarch64, Toolchain::Zig) => {
+            let target = rust_targets(platform)[0];
+            cargo(&["zigbuild", "--target", &format!("{target}.2.17")], &[])?;
+            Ok(library(target, "libparticle_drag_fmu.so"))
         }
-    }
-
-    /// The tools this platform's build needs, found, or what is missing and how to get it.
-    pub fn toolchain(self) -> Result<Toolchain, String> {
-        let sysroot = output("rustc", &["--print", "sysroot"]).map_err(|e| format!("rustc: {e}"))?;
-        for target in self.rust_targets() {
-            if !Path::new(sysroot.trim()).join("lib/rustlib").join(target).is_dir() {
-                return Err(format!("Rust's standard library for {target} (rustup target add {target})"));
-            }
+        (Platform::Win64, Toolchain::MinGw { gcc, include }) => {
+            let target = rust_targets(platform)[0];
+            // The archive must be reproducible, and three things in a DLL are not unless
+            // told: the link time in the PE header, the COFF symbol table (it names the
+            // random temporary folders of rustc's import libraries), and the path of
+            // fmi-sys's generated bindings in a panic message (under the target directory).
+            let flags = format!(
+                "-C link-arg=-Wl,--no-insert-timestamp -C strip=symbols --remap-path-prefix={}=target",
+                target_dir().display()
+            );
+            let env = [
+                ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", fmi2_only_linker()),
+                ("FMI2_ONLY_LINKER", gcc.clone()),
+                ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS", flags),
+                // bindgen (in fmi-sys) parses the fmi2 headers for this target: it needs
+                // MinGW's stddef.h.
+                ("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu", format!("-I{include}")),
+            ];
+            cargo(&["build", "--target", target], &env)?;
+            Ok(library(target, "particle_drag_fmu.dll"))
         }
-        Ok(match self {
-            Platform::Linux64 | Platform::Aarch64 => {
-                zig_lib()?;
-                Toolchain::Zig
-            }
-            Platform::Win64 => {
-                let gcc = "x86_64-w64-mingw32-gcc";
-                let include = output(gcc, &["-print-file-name=include"])
-                    .map_err(|_| format!("{gcc} (Debian's gcc-mingw-w64-x86-64)"))?;
-                Toolchain::MinGw { gcc: gcc.into(), include: include.trim().into() }
-            }
-            Platform::Darwin64 => Toolchain::Apple {
-                zig_lib: zig_lib()?,
-                ld64: first_found(&llvm_names("ld64.lld")).ok_or("ld64.lld (Debian's lld)")?,
-                lipo: first_found(&llvm_names("llvm-lipo")).ok_or("llvm-lipo (Debian's llvm)")?,
-            },
-        })
-    }
-
-    /// Builds this platform's library with `tools` and returns its path.
-    pub fn build(self, tools: &Toolchain) -> Result<PathBuf, String> {
-        let library = |target: &str, file: &str| target_dir().join(target).join("release").join(file);
-        match (self, tools) {
-            (Platform::Linux64 | Platform::Aarch64, Toolchain::Zig) => {
-                let target = self.rust_targets()[0];
-                cargo(&["zigbuild", "--target", &format!("{target}.2.17")], &[])?;
-                Ok(library(target, "libparticle_drag_fmu.so"))
-            }
-            (Platform::Win64, Toolchain::MinGw { gcc, include }) => {
-                let target = self.rust_targets()[0];
-                // The archive must be reproducible, and three things in a DLL are not unless
-                // told: the link time in the PE header, the COFF symbol table (it names the
-                // random temporary folders of rustc's import libraries), and the path of
-                // fmi-sys's generated bindings in a panic message (under the target directory).
+        (Platform::Darwin64, Toolchain::Apple { zig_lib, ld64, lipo }) => {
+            let sdk = macos_sdk(zig_lib)?;
+            let mut thin = Vec::new();
+            for (target, (_, min)) in rust_targets(platform).iter().zip(MACOS_MIN) {
                 let flags = format!(
-                    "-C link-arg=-Wl,--no-insert-timestamp -C strip=symbols --remap-path-prefix={}=target",
-                    target_dir().display()
-                );
-                let env = [
-                    ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", fmi2_only_linker()),
-                    ("FMI2_ONLY_LINKER", gcc.clone()),
-                    ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS", flags),
-                    // bindgen (in fmi-sys) parses the fmi2 headers for this target: it needs
-                    // MinGW's stddef.h.
-                    ("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu", format!("-I{include}")),
-                ];
-                cargo(&["build", "--target", target], &env)?;
-                Ok(library(target, "particle_drag_fmu.dll"))
-            }
-            (Platform::Darwin64, Toolchain::Apple { zig_lib, ld64, lipo }) => {
-                let sdk = macos_sdk(zig_lib)?;
-                let mut thin = Vec::new();
-                for (target, (_, min)) in self.rust_targets().iter().zip(MACOS_MIN) {
-                    let flags = format!(
-                        "-C linker={} -C linker-flavor=ld64.lld \
+                    "-C linker={} -C linker-flavor=ld64.lld \
                          -C link-arg=-install_name -C link-arg=@rpath/particle_drag_fmu.dylib",
-                        fmi2_only_linker()
-                    );
-                    let flags_var = format!("CARGO_TARGET_{}_RUSTFLAGS", target.to_uppercase().replace('-', "_"));
-                    let env = [
-                        (flags_var.as_str(), flags),
-                        ("FMI2_ONLY_LINKER", ld64.clone()),
-                        ("MACOSX_DEPLOYMENT_TARGET", min.into()),
-                        // The SDK rustc gives the linker (-syslibroot); without it rustc runs xcrun.
-                        ("SDKROOT", sdk.display().to_string()),
-                    ];
-                    cargo(&["zigbuild", "--target", target], &env)?;
-                    thin.push(library(target, "libparticle_drag_fmu.dylib"));
-                }
-                let universal = target_dir().join("darwin64/libparticle_drag_fmu.dylib");
-                std::fs::create_dir_all(universal.parent().expect("has a folder")).map_err(|e| e.to_string())?;
-                let status = Command::new(lipo)
-                    .arg("-create")
-                    .args(&thin)
-                    .arg("-output")
-                    .arg(&universal)
-                    .status()
-                    .map_err(|e| format!("{lipo}: {e}"))?;
-                if !status.success() {
-                    return Err(format!("{lipo} -create failed"));
-                }
-                Ok(universal)
+                    fmi2_only_linker()
+                );
+                let flags_var = format!("CARGO_TARGET_{}_RUSTFLAGS", target.to_uppercase().replace('-', "_"));
+                let env = [
+                    (flags_var.as_str(), flags),
+                    ("FMI2_ONLY_LINKER", ld64.clone()),
+                    ("MACOSX_DEPLOYMENT_TARGET", min.into()),
+                    // The SDK rustc gives the linker (-syslibroot); without it rustc runs xcrun.
+                    ("SDKROOT", sdk.display().to_string()),
+                ];
+                cargo(&["zigbuild", "--target", target], &env)?;
+                thin.push(library(target, "libparticle_drag_fmu.dylib"));
             }
-            _ => unreachable!("a platform is built with its own toolchain"),
+            let universal = target_dir().join("darwin64/libparticle_drag_fmu.dylib");
+            std::fs::create_dir_all(universal.parent().expect("has a folder")).map_err(|e| e.to_string())?;
+            let status = Command::new(lipo)
+                .arg("-create")
+                .args(&thin)
+                .arg("-output")
+                .arg(&universal)
+                .status()
+                .map_err(|e| format!("{lipo}: {e}"))?;
+            if !status.success() {
+                return Err(format!("{lipo} -create failed"));
+            }
+            Ok(universal)
         }
+        _ => unreachable!("a platform is built with its own toolchain"),
     }
+}
 
-    /// The oldest macOS version of each architecture (`x86_64`, `aarch64`) the build asks for.
-    pub fn macos_minimum() -> [(&'static str, &'static str); 2] {
-        MACOS_MIN
-    }
+/// The oldest macOS version of each architecture (`x86_64`, `aarch64`) the build asks for.
+pub fn macos_minimum() -> [(&'static str, &'static str); 2] {
+    MACOS_MIN
 }
 
 /// The tools of one platform's build.
