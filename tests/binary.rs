@@ -33,6 +33,10 @@ fn entries_of(name: &str) -> Vec<String> {
     let mut want: Vec<String> = std::iter::once(format!("binaries/linux64/{name}.so"))
         .chain(other_platforms().into_iter().map(|(folder, ext)| format!("binaries/{folder}/{name}.{ext}")))
         .chain(["documentation/index.html", "modelDescription.xml", "resources/scene.toml"].map(String::from))
+        .chain([
+            "extra/org.fmi-standard.fmi-ls-ref/fmi-ls-manifest.xml".to_string(),
+            format!("extra/org.fmi-standard.fmi-ls-ref/{name}_out.csv"),
+        ])
         .collect();
     want.sort();
     want
@@ -188,8 +192,10 @@ fn every_example_scene_fmu_holds_the_same_library_under_its_own_name_and_its_sce
             let mut arm_zip = zip::ZipArchive::new(file).unwrap();
             let mut arm_names: Vec<String> = arm_zip.file_names().map(str::to_string).collect();
             arm_names.sort();
-            let mut want = vec![so.clone(), "documentation/index.html".into(), "modelDescription.xml".into()];
-            want.push("resources/scene.toml".into());
+            let mut want = vec![so.clone(), "documentation/index.html".into()];
+            want.push(format!("extra/org.fmi-standard.fmi-ls-ref/{}_out.csv", parsed.name));
+            want.push("extra/org.fmi-standard.fmi-ls-ref/fmi-ls-manifest.xml".into());
+            want.extend(["modelDescription.xml".into(), "resources/scene.toml".into()]);
             assert_eq!(arm_names, want, "{}", arm.display());
             for name in &want[1..] {
                 assert!(library(&mut arm_zip, name) == library(&mut zip, name), "{}: {name} differs", arm.display());

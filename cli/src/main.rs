@@ -39,7 +39,7 @@ fn libraries() -> Result<Vec<Library>, String> {
 fn build(scene: &Path, out: &Path) -> Result<(), String> {
     let loaded = Loaded::read(scene)?;
     let libraries = libraries()?;
-    for fmu in loaded.fmus(&libraries) {
+    for fmu in loaded.fmus(&libraries)? {
         println!("wrote {}", fmu.write(out)?.display());
     }
     Ok(())

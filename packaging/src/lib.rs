@@ -5,10 +5,13 @@
 //! `resources/scene.toml`, and one library per platform FMI 2.0 names (`binaries/linux64`,
 //! `binaries/win64`, `binaries/darwin64`), each named after the model as FMI requires;
 //! `<Name>-aarch64.fmu` holds the same with the ARM Linux library in `binaries/linux64` (FMI 2.0
-//! has no folder for it, and fmpy maps aarch64 to linux64). The archives are reproducible: sorted
-//! entries, fixed timestamps and permissions.
+//! has no folder for it, and fmpy maps aarch64 to linux64). Both carry the FMU's reference results
+//! as the Modelica Reference-FMUs do (fmi-ls-ref, draft 1.0.0-alpha.1, see [`reference`]). The
+//! archives are reproducible: sorted entries, fixed timestamps and permissions.
 
 #![deny(missing_docs)]
+
+pub mod reference;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -120,13 +123,17 @@ impl Loaded {
     /// The FMUs of this scene around `libraries`: `<Name>.fmu` with every platform but ARM
     /// Linux, and `<Name>-aarch64.fmu` with that one; an FMU none of whose libraries is given
     /// is left out.
-    pub fn fmus(&self, libraries: &[Library]) -> Vec<Fmu> {
+    ///
+    /// Runs the scene's default experiment first, for its reference results; an error there
+    /// (a scene that cannot run from its start values) is an error here.
+    pub fn fmus(&self, libraries: &[Library]) -> Result<Vec<Fmu>, String> {
         let name = self.name();
-        let common = vec![
+        let mut common = vec![
             ("modelDescription.xml".to_string(), self.description.xml.as_bytes().to_vec()),
             ("documentation/index.html".to_string(), docs::index_html(&self.layout, &self.description).into_bytes()),
             ("resources/scene.toml".to_string(), self.scene.text.as_bytes().to_vec()),
         ];
+        common.extend(reference::entries(self)?);
         let mut fmus = Vec::new();
         for suffix in ["", Platform::Aarch64.fmu_suffix()] {
             let mut entries = common.clone();
@@ -138,7 +145,7 @@ impl Loaded {
                 fmus.push(Fmu { file_name: format!("{name}{suffix}.fmu"), aarch64: !suffix.is_empty(), entries });
             }
         }
-        fmus
+        Ok(fmus)
     }
 }
 

@@ -14,8 +14,10 @@
 //!
 //! Every FMU holds the same shared library, named after the scene's model name (as FMI requires:
 //! binaries/<platform>/<modelIdentifier>.<so|dll|dylib>), and the scene file itself as
-//! `resources/scene.toml`, which the library reads at fmi2Instantiate. The default
-//! `ParticleDrag.fmu` is the scene `examples/scenes/particle-drag.toml`.
+//! `resources/scene.toml`, which the library reads at fmi2Instantiate, and its reference results
+//! (fmi-ls-ref: the default experiment run at packaging time, `packaging/src/reference.rs`; the
+//! alias runs xtask in release for that). The default `ParticleDrag.fmu` is the scene
+//! `examples/scenes/particle-drag.toml`.
 //!
 //! By default `target/fmu/<Name>.fmu` carries `binaries/linux64` (x86-64, glibc 2.17),
 //! `binaries/win64` and `binaries/darwin64` (universal x86-64 + arm64), and
@@ -142,7 +144,7 @@ fn package(paths: &[PathBuf], platforms: &[Platform], plain: bool) -> Result<(),
     let scenes = load_all(paths)?;
     let libraries = build_libraries(platforms, plain)?;
     for scene in scenes {
-        for fmu in scene.fmus(&libraries) {
+        for fmu in scene.fmus(&libraries)? {
             let folder = match (plain, fmu.aarch64) {
                 (true, _) => "fmu-plain",
                 (false, false) => "fmu",
