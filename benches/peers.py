@@ -300,6 +300,14 @@ class ScipyPeer:
 
     def run(self, record_internal: bool = False, deadline: float | None = None) -> Run:
         physics, method, h = self.scene.physics, self.method, self.h
+        # The explicit methods (RK45, DOP853) on the stiff Aerosol try steps far beyond their
+        # stability limit: a trial stage overflows to inf or NaN, the error estimate rejects it and the
+        # step shrinks. numpy's overflow warnings say nothing about the accepted steps, so they are
+        # silenced here (and said in docs/workflows.md); a run that gets nowhere ends at its budget.
+        with np.errstate(over="ignore", invalid="ignore"):
+            return self._run(physics, method, h, deadline)
+
+    def _run(self, physics, method: str, h: float, deadline: float | None) -> Run:
         y = self.scene.initial_state()
         rows, internal, step_seconds = [y], 0, []
         start = last = time.perf_counter()
