@@ -16,7 +16,8 @@ pub fn folder(uri: &str) -> Result<PathBuf, String> {
 }
 
 /// The path named by `uri` as this platform writes it (`windows`: as Windows does), or why it
-/// names none (a phrase that follows the URI in the caller's message). A pure function of its arguments, so that both forms are tested on any host.
+/// names none (a phrase that follows the URI in the caller's message). A pure function of its
+/// arguments, so that both forms are tested on any host.
 ///
 /// On Windows the path after the authority carries a drive (`file:///C:/dir` is `C:\dir`;
 /// the old `C|` form too), and a host other than localhost is a network share
