@@ -86,9 +86,9 @@ def check_code(page: pathlib.Path, text: str) -> list[str]:
     for number, span in code_spans(text):
         where = f"{page.relative_to(ROOT)}:{number}"
         for path in PATH.findall(span):
-            if "<" in path or not glob.glob(str(ROOT / path)):
-                if "<" not in path:
-                    problems.append(f"{where}: names {path}, which does not exist")
+            # A path with a placeholder (<Name>) names no one file.
+            if "<" not in path and not glob.glob(str(ROOT / path)):
+                problems.append(f"{where}: names {path}, which does not exist")
         for name in re.findall(r"cargo bench --bench (\w+)", span):
             if name not in bench_names:
                 problems.append(f"{where}: cargo bench --bench {name}: no such bench in Cargo.toml")

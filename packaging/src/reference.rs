@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use particle_drag_fmu::description::DEFAULT_EXPERIMENT;
 use particle_drag_fmu::model::variables::{BaseType, Causality};
-use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
+use particle_drag_fmu::model::{Failure, Instance, LogCategory, LogSink, Status};
 
 use crate::Loaded;
 
@@ -66,12 +66,14 @@ pub fn default_experiment_csv(scene: &Loaded) -> Result<String, String> {
         })
         .map(|(vr, v)| (vr as u32, v.name.clone(), v.base))
         .collect();
-    let fail = |what: &str, e: String| format!("{}: the default experiment's {what} failed: {e}", scene.name());
+    let fail = |what: &'static str| {
+        move |e: Failure| format!("{}: the default experiment's {what} failed: {}", scene.name(), e.message)
+    };
     let (start, stop, step) = (experiment("startTime"), experiment("stopTime"), experiment("stepSize"));
     let mut instance = Instance::new(Arc::new(layout.clone()), scene.description.guid.clone(), false, Box::new(Quiet));
-    instance.setup_experiment(None, start, Some(stop)).map_err(|e| fail("fmi2SetupExperiment", format!("{e:?}")))?;
-    instance.enter_initialization_mode().map_err(|e| fail("initialization", format!("{e:?}")))?;
-    instance.exit_initialization_mode().map_err(|e| fail("initialization", format!("{e:?}")))?;
+    instance.setup_experiment(None, start, Some(stop)).map_err(fail("fmi2SetupExperiment"))?;
+    instance.enter_initialization_mode().map_err(fail("initialization"))?;
+    instance.exit_initialization_mode().map_err(fail("initialization"))?;
     let mut csv = String::from("\"time\"");
     for (_, name, _) in &outputs {
         csv.push_str(&format!(",\"{name}\""));
@@ -84,24 +86,24 @@ pub fn default_experiment_csv(scene: &Loaded) -> Result<String, String> {
     for k in 0..=steps {
         if k > 0 {
             let (t, next) = (point(k - 1), point(k));
-            instance.do_step(t, next - t).map_err(|e| fail("fmi2DoStep", format!("{e:?}")))?;
+            instance.do_step(t, next - t).map_err(fail("fmi2DoStep"))?;
         }
         csv.push_str(&format!("{:?}", point(k)));
         for (vr, _, base) in &outputs {
             let value = match base {
                 BaseType::Real => {
                     let mut out = [0.0];
-                    instance.get_real(&[*vr], &mut out).map_err(|e| fail("fmi2GetReal", format!("{e:?}")))?;
+                    instance.get_real(&[*vr], &mut out).map_err(fail("fmi2GetReal"))?;
                     format!("{:?}", out[0])
                 }
                 BaseType::Boolean => {
                     let mut out = [false];
-                    instance.get_boolean(&[*vr], &mut out).map_err(|e| fail("fmi2GetBoolean", format!("{e:?}")))?;
+                    instance.get_boolean(&[*vr], &mut out).map_err(fail("fmi2GetBoolean"))?;
                     (out[0] as u8).to_string()
                 }
                 _ => {
                     let mut out = [0];
-                    instance.get_integer(&[*vr], &mut out).map_err(|e| fail("fmi2GetInteger", format!("{e:?}")))?;
+                    instance.get_integer(&[*vr], &mut out).map_err(fail("fmi2GetInteger"))?;
                     out[0].to_string()
                 }
             };

@@ -68,14 +68,15 @@ def unpack(fmu: pathlib.Path, into: pathlib.Path) -> pathlib.Path:
     return into
 
 
-def arguments(unpacked: pathlib.Path, steps: int, h: float) -> list[str]:
-    """GUID, steps, step size, a Real input to refuse, the values to set and the Real outputs."""
+def arguments(unpacked: pathlib.Path, uri: str, steps: int, h: float) -> list[str]:
+    """The harness's arguments after LIBRARY: GUID, the resource location `uri`, steps, step size,
+    a Real input to refuse, the values to set and the Real outputs."""
     root = ET.parse(unpacked / "modelDescription.xml").getroot()
     reals = [v for v in root.iter("ScalarVariable") if v.find("Real") is not None]
     ref = {v.get("name"): v.get("valueReference") for v in reals}
     outputs = [v.get("valueReference") for v in reals if v.get("causality") == "output"][:MAX_OUTPUTS]
     sets = [f"set:{ref[name]}={value!r}" for name, value in SETS.get(root.get("modelName"), {}).items()]
-    return [root.get("guid"), str(steps), repr(h), ref["fluid.density"], *sets, *outputs]
+    return [root.get("guid"), uri, str(steps), repr(h), ref["fluid.density"], *sets, *outputs]
 
 
 def build(tmp: pathlib.Path, compiler: list[str], output: str, *extra: str) -> pathlib.Path:
@@ -145,13 +146,8 @@ def native(tmp_path_factory):
         unpacked = unpack(fmu_file(name, "linux64"), tmp / name)
         library = unpacked / "binaries/linux64" / f"{name}.so"
         uri = (unpacked / "resources").as_uri()
-        transcripts[name] = run([str(exe), str(library), *insert_uri(arguments(unpacked, steps, h), uri)])
+        transcripts[name] = run([str(exe), str(library), *arguments(unpacked, uri, steps, h)])
     return transcripts
-
-
-def insert_uri(args: list[str], uri: str) -> list[str]:
-    """The harness's arguments after LIBRARY: GUID, RESOURCE_URI, then the rest."""
-    return [args[0], uri, *args[1:]]
 
 
 def test_the_linux64_transcript_is_a_whole_run(native):
@@ -185,7 +181,7 @@ def test_aarch64_under_qemu_gives_the_linux64_bits(native, tmp_path, name, steps
     # The ELF header's e_machine: 183 is AArch64 (62 would be x86-64).
     assert int.from_bytes(library.read_bytes()[18:20], "little") == 183
     uri = (unpacked / "resources").as_uri()
-    args = insert_uri(arguments(unpacked, steps, h), uri)
+    args = arguments(unpacked, uri, steps, h)
     assert_same_transcript(run([qemu, "-L", str(sysroot), str(exe), str(library), *args]), native[name], "aarch64")
 
 
@@ -224,7 +220,7 @@ def test_win64_under_wine_gives_the_linux64_bits(native, wine, tmp_path, name, s
     assert library.exists(), f"{name}.fmu carries no binaries/win64"
     # The form Windows masters write (fmpy: Path.as_uri()): file:///Z:/tmp/.../resources.
     uri = "file:///" + windows_path(unpacked / "resources").replace("\\", "/")
-    args = insert_uri(arguments(unpacked, steps, h), uri)
+    args = arguments(unpacked, uri, steps, h)
     got = run([program, str(exe), windows_path(library), *args], env=env)
     mine, theirs = got.splitlines(), native[name].splitlines()
     assert len(mine) == len(theirs), f"win64 printed {len(mine)} lines, linux64 {len(theirs)}"

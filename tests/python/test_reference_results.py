@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import io
 import pathlib
+import tomllib
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -28,8 +29,6 @@ SCENES = sorted((ROOT / "examples/scenes").glob("*.toml"))
 
 
 def model_name(scene: pathlib.Path) -> str:
-    import tomllib
-
     return tomllib.loads(scene.read_text())["model"]["name"]
 
 

@@ -3,7 +3,6 @@
 //! minimum macOS versions in the universal macOS library.
 
 use std::path::Path;
-use std::process::Command;
 
 use particle_drag_fmu::fmi2::EXPORTED;
 
@@ -33,7 +32,7 @@ pub fn check(platform: Platform, library: &Path) -> Result<(), String> {
             exports_verdict(&elf_exports(&table)).map_err(at)
         }
         Platform::Win64 => {
-            let headers = run(llvm_objdump(), &["-p"], library)?;
+            let headers = run(LLVM_OBJDUMP, &["-p"], library)?;
             exports_verdict(&pe_exports(&headers)).map_err(at)?;
             let foreign: Vec<&str> = pe_imports(&headers)
                 .into_iter()
@@ -46,12 +45,12 @@ pub fn check(platform: Platform, library: &Path) -> Result<(), String> {
             }
         }
         Platform::Darwin64 => {
-            for (arch, min) in platform::macos_minimum() {
+            for (arch, min) in platform::MACOS_MIN {
                 let arch = if arch == "aarch64" { "arm64" } else { arch };
                 let flag = format!("--arch={arch}");
-                let trie = run(llvm_objdump(), &["--macho", &flag, "--exports-trie"], library)?;
+                let trie = run(LLVM_OBJDUMP, &["--macho", &flag, "--exports-trie"], library)?;
                 exports_verdict(&macho_exports(&trie)).map_err(|why| at(format!("{arch}: {why}")))?;
-                let headers = run(llvm_objdump(), &["--macho", &flag, "--private-headers"], library)?;
+                let headers = run(LLVM_OBJDUMP, &["--macho", &flag, "--private-headers"], library)?;
                 match macho_minimum(&headers) {
                     Some(found) if found == min => {}
                     found => return Err(at(format!("{arch}: minimum macOS {found:?}, wanted {min}"))),
@@ -63,24 +62,14 @@ pub fn check(platform: Platform, library: &Path) -> Result<(), String> {
 }
 
 /// Debian's llvm-objdump (any version) reads PE and Mach-O files.
-fn llvm_objdump() -> &'static str {
-    "llvm-objdump"
-}
+const LLVM_OBJDUMP: &str = "llvm-objdump";
 
 /// What `program args library` prints.
 fn run(program: &str, args: &[&str], library: &Path) -> Result<String, String> {
-    let out = Command::new(program).args(args).arg(library).output().map_err(|e| {
-        format!("cannot run {program} (binutils, llvm: scripts/setup installs them) on {}: {e}", library.display())
-    })?;
-    if !out.status.success() {
-        return Err(format!(
-            "{program} {} {} failed: {}",
-            args.join(" "),
-            library.display(),
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+    let library = library.display().to_string();
+    let argv: Vec<&str> = args.iter().copied().chain([library.as_str()]).collect();
+    platform::output(program, &argv)
+        .map_err(|e| format!("{program} {} failed (binutils, llvm: scripts/setup installs them): {e}", argv.join(" ")))
 }
 
 /// The defined dynamic symbols of an `objdump -T` table: functions and objects in a section

@@ -25,7 +25,7 @@ use particle_drag_packaging::Platform;
 use crate::{root, target_dir, with_venv};
 
 /// The oldest macOS each architecture's library loads on (arm64 Macs start at 11.0).
-const MACOS_MIN: [(&str, &str); 2] = [("x86_64", "10.12"), ("aarch64", "11.0")];
+pub const MACOS_MIN: [(&str, &str); 2] = [("x86_64", "10.12"), ("aarch64", "11.0")];
 
 /// The Rust targets built for `platform` (two for the universal macOS library).
 fn rust_targets(platform: Platform) -> &'static [&'static str] {
@@ -132,11 +132,6 @@ pub fn build(platform: Platform, tools: &Toolchain) -> Result<PathBuf, String> {
     }
 }
 
-/// The oldest macOS version of each architecture (`x86_64`, `aarch64`) the build asks for.
-pub fn macos_minimum() -> [(&'static str, &'static str); 2] {
-    MACOS_MIN
-}
-
 /// The tools of one platform's build.
 pub enum Toolchain {
     /// cargo-zigbuild (Linux targets).
@@ -187,8 +182,8 @@ fn fmi2_only_linker() -> String {
     root().join("xtask/link/fmi2-only").display().to_string()
 }
 
-/// What `program args` prints, if it runs and succeeds.
-fn output(program: &str, args: &[&str]) -> Result<String, String> {
+/// What `program args` prints, if it runs and succeeds (with the project's venv on PATH).
+pub fn output(program: &str, args: &[&str]) -> Result<String, String> {
     let mut cmd = Command::new(program);
     if let Some(path) = with_venv(std::env::var_os("PATH")) {
         cmd.env("PATH", path);
