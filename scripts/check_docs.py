@@ -27,7 +27,10 @@ LINK = re.compile(r"\]\(([^)\s]+)\)")
 CODE = re.compile(r"`([^`\n]+)`")
 PATH = re.compile(r"(?<![\w./-])((?:scripts|examples|tests|src|benches|docs|xtask|python|modelDescription|test-support)"
                   r"/[\w./*-]*[\w*/])")
-XTASK_COMMANDS = {"package", "scene", "platforms", "libraries", "description", "variables", "effects"}
+# The subcommands xtask's main dispatches on: the `Some("name")` arms of its match on the first
+# argument.
+_XTASK_MAIN = (ROOT / "xtask/src/main.rs").read_text()
+XTASK_COMMANDS = set(re.findall(r'Some\("(\w+)"\)', _XTASK_MAIN[_XTASK_MAIN.index("match args.first()"):]))
 
 
 def pages() -> list[pathlib.Path]:

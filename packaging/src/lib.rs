@@ -21,7 +21,7 @@ use particle_drag_fmu::docs;
 use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::scene::Scene;
 use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipWriter};
+use zip::{CompressionMethod, DateTime, System, ZipWriter};
 
 /// A platform of the FMU's binaries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -176,7 +176,10 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
     let options = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default())
-        .unix_permissions(0o644);
+        .unix_permissions(0o644)
+        // "Made by Unix" on every host: the zip crate writes the host's system by default, and
+        // the wheel's command on Windows must write the same bytes as on Linux.
+        .system(System::Unix);
     let mut sorted: Vec<_> = entries.iter().collect();
     sorted.sort_by(|a, b| a.0.cmp(&b.0));
     for (name, bytes) in sorted {

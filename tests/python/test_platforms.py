@@ -22,21 +22,19 @@ A platform whose tools are missing is skipped with a reason that names it (``pyt
 
 from __future__ import annotations
 
-import math
-import os
 import pathlib
 import re
 import shutil
-import struct
 import subprocess
 import xml.etree.ElementTree as ET
 import zipfile
 
 import pytest
 
+import foreign
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 HARNESS = ROOT / "tests/harness/harness.c"
-SHIM = ROOT / "tests/harness/bcryptprimitives.c"
 VENV_PYTHON = ROOT / ".venv/bin/python"
 
 # (FMU, communication steps, step size): the default scene, one with added mass and the pressure
@@ -100,34 +98,6 @@ def assert_same_transcript(got: str, want: str, platform: str) -> None:
     )
 
 
-DECIMAL = re.compile(r"[-+]?(?:\d+\.?\d*(?:e[-+]?\d+)?|NaN|inf)", re.IGNORECASE)
-# How far a win64 Real may be from linux64's, relative: the two C libraries round pow and exp
-# differently in rare cases (see the module's comment); over these short, damped runs such a
-# last-bit difference stays within a few ulps (measured: 6.9e-16 at most, about 6 ulps).
-WIN64_RELATIVE = 1e-14
-
-
-def numbers(line: str) -> tuple[str, list[float]]:
-    """A line's text with its numbers taken out, and the numbers (a step line's are hex bits)."""
-    if line.startswith("step "):
-        words = line.split()
-        return " ".join(words[:2]), [struct.unpack("<d", bytes.fromhex(w)[::-1])[0] for w in words[2:]]
-    return DECIMAL.sub("#", line), [float(x) for x in DECIMAL.findall(line)]
-
-
-def apart(got: str, want: str) -> float:
-    """The largest relative difference between the numbers of two lines whose text is the same;
-    infinite for lines whose text or count of numbers differs."""
-    (text, xs), (their_text, ys) = numbers(got), numbers(want)
-    if text != their_text or len(xs) != len(ys):
-        return math.inf
-    worst = 0.0
-    for x, y in zip(xs, ys, strict=True):
-        if x != y and not (math.isnan(x) and math.isnan(y)):
-            worst = max(worst, abs(x - y) / max(abs(x), abs(y)))
-    return worst
-
-
 def run(command: list[str], **kwargs) -> str:
     done = subprocess.run(command, capture_output=True, text=True, timeout=600, **kwargs)
     assert done.returncode == 0, f"{command[0]} exited {done.returncode}:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
@@ -167,11 +137,7 @@ def test_the_linux64_transcript_is_a_whole_run(native):
 
 @pytest.mark.parametrize("name,steps,h", SCENES)
 def test_aarch64_under_qemu_gives_the_linux64_bits(native, tmp_path, name, steps, h):
-    qemu = shutil.which("qemu-aarch64")
-    sysroot = pathlib.Path("/usr/aarch64-linux-gnu")
-    if qemu is None or not (sysroot / "lib/libc.so.6").exists():
-        pytest.skip("aarch64 not tested: needs qemu-aarch64 and the arm64 C library "
-                    "(Debian's qemu-user, libc6-arm64-cross)")
+    qemu = foreign.qemu_aarch64()
     if not VENV_PYTHON.exists():
         pytest.skip("aarch64 not tested: needs zig from the project's .venv (scripts/setup) to build the harness")
     unpacked = unpack(fmu_file(name, "aarch64"), tmp_path / "fmu")
@@ -182,34 +148,15 @@ def test_aarch64_under_qemu_gives_the_linux64_bits(native, tmp_path, name, steps
     assert int.from_bytes(library.read_bytes()[18:20], "little") == 183
     uri = (unpacked / "resources").as_uri()
     args = arguments(unpacked, uri, steps, h)
-    assert_same_transcript(run([qemu, "-L", str(sysroot), str(exe), str(library), *args]), native[name], "aarch64")
-
-
-def windows_path(path: pathlib.Path) -> str:
-    """`path` as Wine's Windows programs see it: Z: is the Unix root."""
-    return "Z:" + str(path).replace("/", "\\")
+    assert_same_transcript(run([*qemu, str(exe), str(library), *args]), native[name], "aarch64")
 
 
 @pytest.fixture(scope="module")
 def wine(tmp_path_factory):
     """The Windows harness, the ProcessPrng shim beside it, and the environment Wine needs."""
-    wine = shutil.which("wine") or shutil.which("wine64")
-    gcc = shutil.which("x86_64-w64-mingw32-gcc")
-    if wine is None or gcc is None:
-        pytest.skip("win64 not tested: needs Wine and MinGW-w64 gcc (Debian's wine64, gcc-mingw-w64-x86-64)")
     tmp = tmp_path_factory.mktemp("win64")
-    exe = build(tmp, [gcc], "harness.exe")
-    shim = [gcc, "-O1", "-Wall", "-shared", "-o", str(tmp / "bcryptprimitives.dll"), str(SHIM), "-lbcrypt"]
-    subprocess.run(shim, check=True)
-    env = dict(os.environ)
-    env.update(
-        WINEPREFIX=str(tmp / "prefix"),
-        WINEDEBUG="-all",
-        # No Mono or Gecko installer at the prefix's first start; the shim before Wine's own DLL.
-        WINEDLLOVERRIDES="mscoree,mshtml=;bcryptprimitives=n,b",
-        DISPLAY="",
-    )
-    return wine, exe, env
+    program, gcc, env = foreign.wine(tmp)
+    return program, build(tmp, [gcc], "harness.exe"), env
 
 
 @pytest.mark.parametrize("name,steps,h", SCENES)
@@ -219,43 +166,30 @@ def test_win64_under_wine_gives_the_linux64_bits(native, wine, tmp_path, name, s
     library = unpacked / "binaries/win64" / f"{name}.dll"
     assert library.exists(), f"{name}.fmu carries no binaries/win64"
     # The form Windows masters write (fmpy: Path.as_uri()): file:///Z:/tmp/.../resources.
-    uri = "file:///" + windows_path(unpacked / "resources").replace("\\", "/")
+    uri = "file:///" + foreign.windows_path(unpacked / "resources").replace("\\", "/")
     args = arguments(unpacked, uri, steps, h)
-    got = run([program, str(exe), windows_path(library), *args], env=env)
+    got = run([program, str(exe), foreign.windows_path(library), *args], env=env)
     mine, theirs = got.splitlines(), native[name].splitlines()
     assert len(mine) == len(theirs), f"win64 printed {len(mine)} lines, linux64 {len(theirs)}"
-    distances = [apart(a, b) for a, b in zip(mine, theirs, strict=True)]
+    distances = [foreign.apart(a, b) for a, b in zip(mine, theirs, strict=True)]
     worst = max(distances)
     print(f"{name}: win64 differs from linux64 in {sum(d > 0 for d in distances)} of {len(distances)} lines, "
           f"by {worst:.2g} relative at most")
-    if worst > WIN64_RELATIVE:
+    if worst > foreign.WIN64_RELATIVE:
         assert_same_transcript(got, native[name], "win64")
 
 
-def objdump(*args: str) -> str:
-    return subprocess.run(["llvm-objdump", *args], capture_output=True, text=True, check=True).stdout
-
-
 def test_darwin64_is_universal_with_the_34_exports_and_its_minimum_macos(tmp_path):
-    lipo = next((t for t in ["llvm-lipo", *(f"llvm-lipo-{v}" for v in range(19, 13, -1))] if shutil.which(t)), None)
-    if lipo is None or shutil.which("llvm-objdump") is None:
-        pytest.skip("darwin64 not checked: needs llvm-lipo and llvm-objdump (Debian's llvm)")
     unpacked = unpack(fmu_file("ParticleDrag", "darwin64"), tmp_path / "fmu")
     dylib = unpacked / "binaries/darwin64/ParticleDrag.dylib"
     assert dylib.exists(), "ParticleDrag.fmu carries no binaries/darwin64"
-    archs = subprocess.run([lipo, "-archs", str(dylib)], capture_output=True, text=True, check=True).stdout.split()
-    assert sorted(archs) == ["arm64", "x86_64"]
-    elf = objdump("-T", str(unpacked / "binaries/linux64/ParticleDrag.so"))
+    facts = foreign.macho(dylib)
+    assert sorted(facts) == ["arm64", "x86_64"]
+    elf = foreign.objdump("-T", str(unpacked / "binaries/linux64/ParticleDrag.so"))
     linux = sorted(line.split()[-1] for line in elf.splitlines() if " DF .text" in line)
     assert len(linux) == 34 and all(n.startswith("fmi2") for n in linux)
-    for arch, minimum in [("x86_64", "10.12"), ("arm64", "11.0")]:
-        trie = objdump("--macho", f"--arch={arch}", "--exports-trie", str(dylib))
-        names = sorted(line.split()[1].removeprefix("_") for line in trie.splitlines() if line.startswith("0x"))
-        assert names == linux, arch
-        headers = objdump("--macho", f"--arch={arch}", "--private-headers", str(dylib))
-        found = re.search(r"cmd LC_(?:BUILD_VERSION|VERSION_MIN_MACOSX)\n(?:.*\n)*?\s*(?:minos|version) (\S+)", headers)
-        assert found and found.group(1) == minimum, (arch, found and found.group(1))
+    for arch, minimum in foreign.MACOS_MIN.items():
+        assert facts[arch]["exports"] == linux, arch
+        assert facts[arch]["minos"] == minimum, (arch, facts[arch]["minos"])
         # Only the system library: nothing from this build machine.
-        used = objdump("--macho", f"--arch={arch}", "--dylibs-used", str(dylib))
-        libraries = [line.split()[0] for line in used.splitlines()[1:]]
-        assert libraries == ["@rpath/particle_drag_fmu.dylib", "/usr/lib/libSystem.B.dylib"]
+        assert facts[arch]["dylibs"] == ["@rpath/particle_drag_fmu.dylib", "/usr/lib/libSystem.B.dylib"], arch

@@ -6,7 +6,9 @@
 //!                                                          (FILE relative to the current directory)
 //! cargo xtask platforms                   say which platforms this machine can build, and what the others need
 //! cargo xtask libraries [--out=DIR]       build and check every platform's library into DIR (target/libraries),
-//!                                         for the particle-drag-fmu command (scripts/wheel)
+//!                                         for the particle-drag-fmu command
+//! cargo xtask wheels [--out=DIR]          those libraries, then the command's pip wheel for each of the
+//!                                         platforms as a host, into DIR (target/wheels; scripts/wheel)
 //! cargo xtask description                 rewrite the checked-in descriptions under modelDescription/
 //! cargo xtask variables [FILE]            print a scene's variable table (Markdown; default scene)
 //! cargo xtask effects                     print the effects' scene keys (Markdown, from their specs)
@@ -32,6 +34,7 @@
 
 mod exports;
 mod platform;
+mod wheel;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -169,6 +172,37 @@ fn write_libraries(platforms: &[Platform], out: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Writes every platform's library into `target/libraries`, then one wheel of the command for
+/// each of `platforms` as its host into `out` (emptied of wheels first), each wheel carrying
+/// every library.
+fn write_wheels(platforms: &[Platform], out: &Path) -> Result<(), String> {
+    let libraries = target_dir().join("libraries");
+    if libraries.exists() {
+        fs::remove_dir_all(&libraries).map_err(|e| format!("{}: {e}", libraries.display()))?;
+    }
+    write_libraries(platforms, &libraries)?;
+    fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let out = out.canonicalize().map_err(|e| format!("{}: {e}", out.display()))?;
+    for entry in fs::read_dir(&out).map_err(|e| format!("{}: {e}", out.display()))?.flatten() {
+        if entry.path().extension().is_some_and(|x| x == "whl") {
+            fs::remove_file(entry.path()).map_err(|e| format!("{}: {e}", entry.path().display()))?;
+        }
+    }
+    for &host in platforms {
+        wheel::build(host, &platform::toolchain(host)?, &libraries, &out)?;
+    }
+    let mut wheels: Vec<PathBuf> = fs::read_dir(&out)
+        .map_err(|e| format!("{}: {e}", out.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "whl"))
+        .collect();
+    wheels.sort();
+    for wheel in wheels {
+        println!("wrote {}", wheel.display());
+    }
+    Ok(())
+}
+
 /// Every example scene, in name order.
 fn example_scenes() -> Result<Vec<PathBuf>, String> {
     let dir = root().join("examples/scenes");
@@ -237,6 +271,10 @@ fn main() -> ExitCode {
             let out = args.iter().find_map(|a| a.strip_prefix("--out=")).unwrap_or("target/libraries");
             write_libraries(&platforms, Path::new(out))
         }
+        Some("wheels") => {
+            let out = args.iter().find_map(|a| a.strip_prefix("--out=")).map(PathBuf::from);
+            write_wheels(&platforms, &out.unwrap_or_else(|| target_dir().join("wheels")))
+        }
         Some("description") => write_descriptions(),
         Some("effects") => {
             print!("{}", docs::effect_table_markdown());
@@ -247,8 +285,8 @@ fn main() -> ExitCode {
             Loaded::read(&path).map(|scene| print!("{}", docs::variable_table_markdown(&scene.layout)))
         }
         _ => Err("usage: cargo xtask package [--plain] [--platforms=P,...] | scene FILE... [--plain] \
-                  [--platforms=P,...] | platforms | libraries [--platforms=P,...] [--out=DIR] | description | \
-                  variables [FILE] | effects"
+                  [--platforms=P,...] | platforms | libraries [--platforms=P,...] [--out=DIR] | \
+                  wheels [--platforms=P,...] [--out=DIR] | description | variables [FILE] | effects"
             .into()),
     });
     match result {

@@ -75,23 +75,7 @@ pub fn build(platform: Platform, tools: &Toolchain) -> Result<PathBuf, String> {
         }
         (Platform::Win64, Toolchain::MinGw { gcc, include }) => {
             let target = rust_targets(platform)[0];
-            // The archive must be reproducible, and three things in a DLL are not unless
-            // told: the link time in the PE header, the COFF symbol table (it names the
-            // random temporary folders of rustc's import libraries), and the path of
-            // fmi-sys's generated bindings in a panic message (under the target directory).
-            let flags = format!(
-                "-C link-arg=-Wl,--no-insert-timestamp -C strip=symbols --remap-path-prefix={}=target",
-                target_dir().display()
-            );
-            let env = [
-                ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", fmi2_only_linker()),
-                ("FMI2_ONLY_LINKER", gcc.clone()),
-                ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS", flags),
-                // bindgen (in fmi-sys) parses the fmi2 headers for this target: it needs
-                // MinGW's stddef.h.
-                ("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu", format!("-I{include}")),
-            ];
-            cargo(&["build", "--target", target], &env)?;
+            cargo(&["build", "--target", target], &mingw_env(gcc, include))?;
             Ok(library(target, "particle_drag_fmu.dll"))
         }
         (Platform::Darwin64, Toolchain::Apple { zig_lib, ld64, lipo }) => {
@@ -130,6 +114,26 @@ pub fn build(platform: Platform, tools: &Toolchain) -> Result<PathBuf, String> {
         }
         _ => unreachable!("a platform is built with its own toolchain"),
     }
+}
+
+/// The environment of a cargo build for x86_64-pc-windows-gnu linked by MinGW's `gcc`, whose
+/// own include folder is `include` (the FMU's DLL, and the command of the Windows wheel).
+pub fn mingw_env(gcc: &str, include: &str) -> Vec<(&'static str, String)> {
+    // The archive must be reproducible, and three things in a DLL are not unless told: the
+    // link time in the PE header, the COFF symbol table (it names the random temporary folders
+    // of rustc's import libraries), and the path of fmi-sys's generated bindings in a panic
+    // message (under the target directory).
+    let flags = format!(
+        "-C link-arg=-Wl,--no-insert-timestamp -C strip=symbols --remap-path-prefix={}=target",
+        target_dir().display()
+    );
+    vec![
+        ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", fmi2_only_linker()),
+        ("FMI2_ONLY_LINKER", gcc.to_string()),
+        ("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS", flags),
+        // bindgen (in fmi-sys) parses the fmi2 headers for this target: it needs MinGW's stddef.h.
+        ("BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu", format!("-I{include}")),
+    ]
 }
 
 /// The tools of one platform's build.
@@ -225,7 +229,7 @@ fn zig_lib() -> Result<PathBuf, String> {
 /// A macOS "SDK" for ld64.lld, `target/macos-sdk/usr/lib/lib{System,c,m}.tbd`, from zig's
 /// `libSystem.tbd`: zig lists arm64 as `arm64e` and `arm64e.x1`, which LLVM 14's lld does not
 /// know, so they are written as `arm64` (libc and libm are libSystem on macOS, as in Apple's SDK).
-fn macos_sdk(zig_lib: &Path) -> Result<PathBuf, String> {
+pub fn macos_sdk(zig_lib: &Path) -> Result<PathBuf, String> {
     let source = zig_lib.join("libc/darwin/libSystem.tbd");
     let text = std::fs::read_to_string(&source).map_err(|e| format!("{}: {e}", source.display()))?;
     let text = text
