@@ -15,21 +15,16 @@
 //! have run 1 s (the fed riser towards its steady state); each figure is the median over the pairs of
 //! ns per parcel in flight per doStep, on all cores.
 
-use std::sync::Arc;
 use std::time::Instant;
 
-use particle_drag_fmu::description::Description;
-use particle_drag_fmu::model::layout::Layout;
-use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
-use particle_drag_fmu::scene::Scene;
+use particle_drag_fmu::model::{Instance, Status};
+
+#[path = "support/instance.rs"]
+mod support;
+use support::{instance, median};
 
 /// The communication step \[s\].
 const INTERVAL: f64 = 1e-2;
-
-struct Quiet;
-impl LogSink for Quiet {
-    fn log(&self, _: Status, _: LogCategory, _: &str) {}
-}
 
 /// The closed cloud of `n` parcels by `method`.
 fn closed(n: usize, method: &str) -> String {
@@ -61,16 +56,6 @@ fn fed(n: usize, method: &str) -> String {
         )
 }
 
-/// An initialized instance of `text`.
-fn instance(text: &str) -> Instance {
-    let layout = Arc::new(Layout::build(&Scene::parse("bench.toml", text).unwrap()).unwrap());
-    let mut i = Instance::new(Arc::clone(&layout), Description::guid_of(&layout), false, Box::new(Quiet));
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode().unwrap();
-    i
-}
-
 /// The Integer `name` of `i`.
 fn integer(i: &mut Instance, name: &str) -> i32 {
     let vr = i.layout().find(name).unwrap();
@@ -89,11 +74,6 @@ fn step(i: &mut Instance) -> (f64, f64, f64) {
     assert_eq!(i.do_step(t, INTERVAL).unwrap(), Status::Ok);
     let seconds = begin.elapsed().as_secs_f64();
     (seconds, 0.5 * f64::from(before + integer(i, "cloud.count")), f64::from(integer(i, "solver.steps")))
-}
-
-fn median(mut x: Vec<f64>) -> f64 {
-    x.sort_by(f64::total_cmp);
-    x[x.len() / 2]
 }
 
 fn main() {

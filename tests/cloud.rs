@@ -9,7 +9,7 @@ use particle_drag_fmu::model::{Body, Instance};
 use particle_drag_fmu::scene::Scene;
 
 mod direct;
-use direct::{Quiet, every_real, get, get_integer, instance, run, set, vector, vr};
+use direct::{METHODS, Quiet, every_real, get, get_integer, instance, run, set, vector, vr};
 
 const PHYSICS: &str = "[fluid]\nvelocity = [0.1, 0.0, 0.4]\n[effects.gravity]\n[effects.buoyancy]\n\
                        [effects.pressure_gradient]\n[effects.added_mass]\n";
@@ -29,16 +29,6 @@ fn identical_cloud(method: &str, count: usize) -> String {
          [solver]\nmethod = \"{method}\"\nstep = 1e-3\n[outputs]\nparticle = [\"position\", \"velocity\", \"drag_force\"]\nsolver = [\"steps\"]\n"
     )
 }
-
-const METHODS: [&str; 7] = [
-    "exponential_rosenbrock",
-    "exponential_euler",
-    "velocity_verlet",
-    "explicit_euler",
-    "rk4",
-    "dopri5",
-    "exponential_rosenbrock_43",
-];
 
 #[test]
 fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {

@@ -36,7 +36,7 @@ impl Instance {
             position: particle.position.into(),
             velocity: particle.velocity.into(),
             steps: self.steps,
-            input_derivatives: self.input_derivatives,
+            input_derivatives: self.input_derivatives.clone(),
             start_time: self.start_time,
             time: self.time,
             stop_time: self.stop_time,
@@ -92,6 +92,13 @@ impl Instance {
         if !times_ok {
             return bad("non-finite or non-positive time, tolerance, step or derivative".into());
         }
+        if s.input_derivatives.len() != 3 * self.layout.cells() {
+            return bad(format!(
+                "{} fluid velocity derivatives for {} of this model's",
+                s.input_derivatives.len(),
+                3 * self.layout.cells()
+            ));
+        }
         // Initialization loads the body, so a state from after it has one; one from before has no
         // cloud.
         let initialized = [States::STEP_COMPLETE, States::STEP_FAILED, States::TERMINATED].contains(&state);
@@ -140,7 +147,7 @@ impl Instance {
             Some(cloud) => Body::Cloud(Box::new(cloud.clone())),
         };
         self.steps = s.steps;
-        self.input_derivatives = s.input_derivatives;
+        self.input_derivatives.clone_from(&s.input_derivatives);
         self.start_time = s.start_time;
         self.time = s.time;
         self.stop_time = s.stop_time;

@@ -18,7 +18,7 @@ use sha2::{Digest, Sha256};
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"PDFMUST\0";
 /// Version of the byte format; bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u16 = 7; // 7: the cloud's weights, entry times and feed
+pub const FORMAT_VERSION: u16 = 8; // 8: input derivatives per cell of a profile
 const CHECKSUM_LEN: usize = 8;
 
 /// Everything the instance's future depends on. Logging settings are not part of it: they
@@ -41,7 +41,7 @@ pub struct Snapshot {
     /// Internal steps accepted in the last fmi2DoStep.
     pub steps: u64,
     /// Time derivatives of the fluid velocity inputs \[m/s²\], where the master gave them.
-    pub input_derivatives: [Option<f64>; 3],
+    pub input_derivatives: Vec<Option<f64>>,
     /// Start time \[s\].
     pub start_time: f64,
     /// Current time \[s\].
@@ -169,7 +169,7 @@ mod tests {
             position: [0.5, -0.0, 1e-300],
             velocity: [2.0, 0.0, -1.0],
             steps: 7,
-            input_derivatives: [None, Some(1.0), Some(-1.0)],
+            input_derivatives: vec![None, Some(1.0), Some(-1.0)],
             start_time: 0.0,
             time: 0.25,
             stop_time: Some(1.0),

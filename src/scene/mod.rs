@@ -17,6 +17,7 @@ pub mod effects;
 mod error;
 pub mod forms;
 pub mod injection;
+pub mod profile;
 pub mod sampling;
 pub mod schema;
 
@@ -30,6 +31,7 @@ pub use error::SceneError;
 use error::Source;
 pub use forms::{ScalarSpec, VectorSpec};
 pub use injection::{InjectionPlace, InjectionScene, InjectionVelocity, ParcelRate};
+pub use profile::{Interpolation, Profile};
 
 use crate::solver::MethodKind;
 
@@ -70,6 +72,9 @@ pub struct FluidStart {
     pub viscosity: Located<f64>,
     /// u_f \[m/s\] (default at rest).
     pub velocity: Located<[f64; 3]>,
+    /// The fluid per cell along one axis of the domain (`[fluid.profile]`), if the scene has
+    /// one: then the fluid inputs are per cell, and their start values are the profile's.
+    pub profile: Option<Profile>,
 }
 
 /// Start values of the particle parameters.
@@ -378,10 +383,11 @@ impl Scene {
         }
 
         let f = raw.fluid;
-        let fluid = FluidStart {
+        let mut fluid = FluidStart {
             density: Located::new(f.density, 1.2),
             viscosity: Located::new(f.viscosity, 1.8e-5),
             velocity: Located::new(f.velocity, [0.0; 3]),
+            profile: None,
         };
         if let (Some(p), Some(_)) = (&raw.particle, &raw.cloud) {
             return Err(source.error(
@@ -391,6 +397,12 @@ impl Scene {
             ));
         }
         let cloud = raw.cloud.map(|c| cloud::parse(&source, c)).transpose()?;
+        if let Some(p) = f.profile {
+            let uniform =
+                profile::Uniform { velocity: &fluid.velocity, density: &fluid.density, viscosity: &fluid.viscosity };
+            let domain = cloud.as_ref().and_then(|c| c.domain.as_ref());
+            fluid.profile = Some(profile::parse(&source, p, domain, uniform)?);
+        }
         let p = raw.particle.map(|p| p.into_inner()).unwrap_or_default();
         let particle = ParticleStart {
             radius: Located::new(p.radius, 50e-6),

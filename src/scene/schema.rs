@@ -55,6 +55,8 @@ pub struct FluidSection {
     pub viscosity: Option<Number>,
     /// u_f \[m/s\].
     pub velocity: Option<Vector>,
+    /// `[fluid.profile]`: the fluid per cell along one axis of the cloud's domain.
+    pub profile: Option<Spanned<super::profile::ProfileSection>>,
 }
 
 /// `[particle]`.

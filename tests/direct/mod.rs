@@ -9,6 +9,17 @@ use particle_drag_fmu::model::layout::Layout;
 use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
 use particle_drag_fmu::scene::Scene;
 
+/// Every integration method, by its scene name.
+pub const METHODS: [&str; 7] = [
+    "exponential_rosenbrock",
+    "exponential_euler",
+    "velocity_verlet",
+    "explicit_euler",
+    "rk4",
+    "dopri5",
+    "exponential_rosenbrock_43",
+];
+
 /// Drops every message.
 pub struct Quiet;
 impl LogSink for Quiet {

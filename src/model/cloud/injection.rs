@@ -16,13 +16,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::{Fluid, Particle, Vec3};
+use crate::physics::{Particle, Vec3};
 use crate::scene::sampling::stream;
 use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity, VectorSpec};
 use crate::solver::{Integrator, Method, SolveError};
 
 use super::walls::{self, Fate};
-use super::{Boundary, Frozen, Motion, scalar, vector};
+use super::{Boundary, FluidField, Frozen, Leg, Motion, cells, scalar, vector};
 
 /// The injection as the instance's values set it now.
 #[derive(Clone, Copy, Debug)]
@@ -63,7 +63,7 @@ pub struct Fed {
 
 /// A parcel the step injects, integrated to the step's end and through the walls, but not in
 /// the cloud yet.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(super) struct Newcomer {
     /// Its time in the step \[s\].
     pub time: f64,
@@ -77,6 +77,9 @@ pub(super) struct Newcomer {
     pub fate: Fate,
     /// The internal steps it took.
     pub steps: u64,
+    /// In a fluid per cell: the momentum it took from the gas of each cell it went through,
+    /// (cell, momentum \[kg·m/s\]) by leg (empty in a uniform fluid).
+    pub taken: Vec<(usize, [f64; 3])>,
 }
 
 /// The parcels a step of `h` injects: how many, their mass, and when.
@@ -120,14 +123,13 @@ impl Schedule {
 
 impl Feed<'_> {
     /// Parcel number `n` of the feed (from 0) as it appears at `time` in a step that began with
-    /// `fluid`'s velocity changing at `a_f`, in `domain`; its weight is for a cloud of
-    /// `parcel_size`.
+    /// `field` (a fluid-relative velocity is taken from the fluid where it appears), in
+    /// `domain`; its weight is for a cloud of `parcel_size`.
     pub(super) fn draw(
         &self,
         n: u64,
         time: f64,
-        fluid: &Fluid,
-        a_f: Vec3,
+        field: &FluidField,
         domain: Option<&CloudDomain>,
         parcel_size: f64,
     ) -> (Motion, [f64; 2], f64) {
@@ -149,6 +151,7 @@ impl Feed<'_> {
             InjectionVelocity::Vector(spec) => vector(spec, self.velocity, seed, stream::INLET_VELOCITY, i),
             InjectionVelocity::FluidRelative(_) => {
                 let slip = Vec3::from(self.slip.expect("the slip is a parameter"));
+                let (fluid, a_f) = field.at(&position);
                 (fluid.velocity + a_f * time + slip).into()
             }
         };
@@ -178,21 +181,42 @@ pub(super) fn arrive(
     parcel_size: f64,
 ) -> Result<Newcomer, SolveError> {
     let domain = boundary.map(|b| b.domain);
-    let (start, particle, weight) = feed.draw(number, time, frozen.fluid, frozen.a_f, domain, parcel_size);
-    let problem = frozen.problem(&particle).later(time);
-    let (mut end, mut steps) = (start, 0);
-    let rest = frozen.h - time;
-    if rest > 0.0 {
-        let mut integrator = start.integrator(template);
-        let (state, stats) = integrator.advance(&problem, &start.state(), rest)?;
-        end.remember(&state, &integrator);
-        steps = stats.accepted;
-    }
+    let (start, particle, weight) = feed.draw(number, time, &frozen.field, domain, parcel_size);
+    // In a fluid per cell, through the cells, each leg's momentum kept by cell; the walls then
+    // take it from its last leg.
+    let mut taken = Vec::new();
+    let real = feed.parcel_mass;
+    let mut ledger = |k: usize, leg: Leg| taken.push((k, frozen.taken(&particle, real, k, leg)));
+    let (mut end, steps, problem, (leg_start, leg_begin, cell)) = match frozen.field {
+        FluidField::Cells { profile, .. } => {
+            let p = cells::advance(start, &particle, frozen, (profile, template), time, &mut ledger)?;
+            (p.end, p.steps, p.problem, (p.start, p.begin, Some(p.cell)))
+        }
+        FluidField::Uniform { .. } => {
+            let problem = frozen.problem(&particle).later(time);
+            let (mut end, mut steps) = (start, 0);
+            let rest = frozen.h - time;
+            if rest > 0.0 {
+                let mut integrator = start.integrator(template);
+                let (state, stats) = integrator.advance(&problem, &start.state(), rest)?;
+                end.remember(&state, &integrator);
+                steps = stats.accepted;
+            }
+            (end, steps, problem, (start, time, None))
+        }
+    };
     let mut fate = Fate::Inside;
-    if let Some(b) = boundary
-        && !b.domain.contains(end.position)
-    {
-        (end, fate) = walls::resolve(start, end, problem, template, (time, frozen.h), b);
+    let mut last_leg = |leg: Leg| {
+        if let Some(k) = cell {
+            ledger(k, leg);
+        }
+    };
+    match boundary {
+        Some(b) if !b.domain.contains(end.position) => {
+            let span = (leg_begin, frozen.h);
+            (end, fate) = walls::resolve(leg_start, end, problem, template, span, b, &mut last_leg);
+        }
+        _ => last_leg((&leg_start, &end, frozen.h - leg_begin)),
     }
-    Ok(Newcomer { time, particle, weight, end, fate, steps })
+    Ok(Newcomer { time, particle, weight, end, fate, steps, taken })
 }

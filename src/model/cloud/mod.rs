@@ -16,6 +16,7 @@
 //! (`injection.rs`), and there the slot a parcel leaves goes straight to a newcomer, or else to
 //! the last parcel in the cloud, so that a fed step costs what came and went, not a partition.
 
+mod cells;
 mod crossing;
 mod injection;
 mod step;
@@ -24,14 +25,15 @@ mod walls;
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::{Fluid, Forces, Particle, Vec3};
+use crate::physics::{Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 use crate::solver::{Integrator, Problem, State};
 use step::Scratch;
 
+pub use cells::{FluidField, MAX_CROSSINGS};
 pub use injection::{Fed, Feed};
-pub use sums::{Aggregates, Coupling};
+pub use sums::{Aggregates, CellSums, Coupling};
 
 /// From this many active parcels on, a step and the sums run on the instance's threads.
 ///
@@ -59,12 +61,10 @@ pub struct Boundary<'a> {
 /// What a communication step of the cloud is taken under.
 #[derive(Clone, Copy, Debug)]
 pub struct Step<'a> {
-    /// The fluid at the step's start.
-    pub fluid: &'a Fluid,
+    /// The fluid at the step's start, and its acceleration over the step.
+    pub field: FluidField<'a>,
     /// The forces acting.
     pub forces: &'a Forces,
-    /// The fluid's acceleration over the step \[m/s²\].
-    pub a_f: Vec3,
     /// The method, with no parcel's memory.
     pub template: Integrator,
     /// The step \[s\].
@@ -77,24 +77,41 @@ pub struct Step<'a> {
     pub times: (f64, f64),
 }
 
-/// What every parcel's step shares: the fluid (accelerating at `a_f`), the forces and the step.
+/// What every parcel's step shares: the fluid (one, or one per cell), the forces and the step.
 pub(super) struct Frozen<'a> {
-    /// The fluid at the step's start.
-    pub(super) fluid: &'a Fluid,
+    /// The fluid at the step's start and its acceleration over the step.
+    pub(super) field: FluidField<'a>,
     /// The forces acting.
     pub(super) forces: &'a Forces,
-    /// The fluid's acceleration over the step.
-    pub(super) a_f: Vec3,
     /// The step.
     pub(super) h: f64,
 }
 
 impl Frozen<'_> {
-    /// The one-particle problem of the parcel with radius and density `p`.
+    /// The one-particle problem of the parcel with radius and density `p` (in a uniform fluid).
     pub(super) fn problem(&self, p: &[f64; 2]) -> Problem {
-        Problem::new(&Particle { radius: p[0], density: p[1] }, self.fluid, self.forces, self.a_f)
+        self.problem_in(p, 0)
+    }
+
+    /// The problem of the parcel with radius and density `p` in the fluid of cell `k`.
+    pub(super) fn problem_in(&self, p: &[f64; 2], k: usize) -> Problem {
+        let (fluid, a_f) = self.field.in_cell(k);
+        Problem::new(&Particle { radius: p[0], density: p[1] }, fluid, self.forces, a_f)
+    }
+
+    /// The momentum a leg of `real` kilograms of particles of radius and density `p` took from
+    /// the gas of cell `k`, going from `from` to `to` in `duration` \[kg·m/s\]: its change of
+    /// momentum less the impulse of its weight and buoyancy, the forces the gas does not feel.
+    pub(super) fn taken(&self, p: &[f64; 2], real: f64, k: usize, (from, to, duration): Leg) -> [f64; 3] {
+        let particle = Particle { radius: p[0], density: p[1] };
+        let (fluid, _) = self.field.in_cell(k);
+        let g = self.forces.body_force(&particle, fluid) / particle.mass();
+        std::array::from_fn(|c| real * ((to.velocity[c] - from.velocity[c]) - g[c] * duration))
     }
 }
+
+/// One leg of a parcel's integration: from, to, and how long it took \[s\].
+pub(super) type Leg<'m> = (&'m Motion, &'m Motion, f64);
 
 /// The parcel whose integration failed a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -223,6 +240,9 @@ pub struct Cloud {
     pub residence_classes: Vec<f64>,
     /// Internal steps of the last communication step, summed over the parcels.
     pub steps: u64,
+    /// In a fluid per cell: the momentum the parcels took from each cell's gas during the last
+    /// step \[kg·m/s\] (empty before the first step, and in a uniform fluid).
+    pub taken: Vec<[f64; 3]>,
     /// Where a step computes the new motion (kept between steps so that none allocates).
     #[serde(skip)]
     scratch: Scratch,
@@ -329,8 +349,18 @@ impl Cloud {
             outflow_classes: vec![0.0; 6 * scene.domain.as_ref().map_or(0, CloudDomain::class_count)],
             residence_classes: vec![0.0; 6 * scene.domain.as_ref().map_or(0, CloudDomain::residence_class_count)],
             steps: 0,
+            taken: Vec::new(),
             scratch: Scratch::default(),
         })
+    }
+
+    /// The momentum source of cell `k` of a fluid per cell: the momentum the cell's gas received
+    /// from the parcels over the last step, divided by the step \[N\] (0 before the first step).
+    pub fn momentum_source(&self, k: usize) -> [f64; 3] {
+        match self.taken.get(k) {
+            Some(taken) if self.escaped.last_step > 0.0 => taken.map(|p| -p / self.escaped.last_step),
+            _ => [0.0; 3],
+        }
     }
 
     /// What makes this cloud unusable for a scene of `count` parcels (a corrupted FMU state), if

@@ -6,12 +6,12 @@ use rayon::ThreadPool;
 use rayon::prelude::*;
 
 use crate::physics::Particle;
-use crate::scene::{CloudDomain, Face};
+use crate::scene::{CloudDomain, Face, Profile};
 use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Scheme, SolveError};
 
 use super::walls::{self, Fate};
-use super::{Boundary, CHUNK, Cloud, Failing, Feed, Frozen, Motion, Step, injection};
+use super::{Boundary, CHUNK, Cloud, Failing, Feed, FluidField, Frozen, Leg, Motion, Step, cells, injection};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -68,6 +68,10 @@ struct ChunkBuffers {
     /// The chunk's parcels (by their place in it) that ended the step outside the domain, and
     /// what the walls did with each.
     fates: Vec<(usize, Fate)>,
+    /// In a fluid per cell: the momentum the chunk's parcels took from each cell's gas.
+    taken: Vec<[f64; 3]>,
+    /// In a fluid per cell, in lanes: (cell, parcel) of the chunk's parcels, in cell order.
+    by_cell: Vec<(usize, usize)>,
 }
 
 impl Clone for Scratch {
@@ -91,7 +95,7 @@ impl Cloud {
     /// On an error (the first failing parcel's, by slot, or the first failing newcomer's)
     /// nothing changes.
     pub fn advance(&mut self, step: &Step, pool: Option<&ThreadPool>) -> Result<(), (Failing, SolveError)> {
-        let Step { fluid, forces, a_f, template, h, boundary, feed, times } = *step;
+        let Step { field, forces, template, h, boundary, feed, times } = *step;
         let active = self.active;
         // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
         // chunk reads the old motion and writes the new (one pass over memory each way), and a
@@ -112,28 +116,40 @@ impl Cloud {
             }
         }
         let particles = &self.particles[..active];
+        let (weights, parcel_size) = (&self.weight[..active], self.parcel_size);
         let old = &self.motion[..active];
         let vector_step = match template {
             Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
             _ => None,
         };
         type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut ChunkBuffers));
-        let frozen = Frozen { fluid, forces, a_f, h };
+        let frozen = Frozen { field, forces, h };
         // Each chunk integrates its parcels, then takes those that ended outside the domain through
         // the walls (each its own integration), keeping their fates for the counts below.
         let chunk_step = |(k, (((new, old), particles), buffers)): Chunk| {
             let offset = k * CHUNK;
+            buffers.fates.clear();
+            if let FluidField::Cells { profile, .. } = field {
+                let weights = &weights[offset..offset + old.len()];
+                let chunk = CellChunk { particles, weights, parcel_size };
+                let method = (profile, template);
+                return match vector_step {
+                    Some(step) => cells_lanes_chunk((old, new), &chunk, &frozen, method, step, boundary, buffers),
+                    None => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
+                }
+                .map_err(|(j, e)| (offset + j, e));
+            }
             let steps = match vector_step {
-                Some(step) => lanes_chunk(old, new, particles, &frozen, step, &mut buffers.lanes),
+                Some(step) => lanes_chunk((old, new), particles, (&frozen, None), step, &mut buffers.lanes),
                 None => scalar_chunk(old, new, particles, &frozen, template),
             }
             .map_err(|(j, e)| (offset + j, e))?;
-            buffers.fates.clear();
             if let Some(boundary) = boundary {
                 for (j, m) in new.iter_mut().enumerate() {
                     if !boundary.domain.contains(m.position) {
                         let problem = frozen.problem(&particles[j]);
-                        let (end, fate) = walls::resolve(old[j], *m, problem, template, (0.0, h), boundary);
+                        let (end, fate) =
+                            walls::resolve(old[j], *m, problem, template, (0.0, h), boundary, &mut |_| {});
                         *m = end;
                         buffers.fates.push((j, fate));
                     }
@@ -146,7 +162,7 @@ impl Cloud {
             // (Each chunk's fates hold up to its CHUNK parcels from the start.)
             scratch
                 .chunk_buffers
-                .resize_with(chunks, || ChunkBuffers { lanes: Default::default(), fates: Vec::with_capacity(CHUNK) });
+                .resize_with(chunks, || ChunkBuffers { fates: Vec::with_capacity(CHUNK), ..Default::default() });
         }
         let new = &mut scratch.next[..active];
         let buffers = &mut scratch.chunk_buffers[..chunks];
@@ -193,6 +209,16 @@ impl Cloud {
         }
         // Nothing fails from here on.
         self.steps = steps;
+        if let FluidField::Cells { profile, .. } = field {
+            // Added in chunk order, whatever thread stepped each chunk; the newcomers' below.
+            self.taken.clear();
+            self.taken.resize(profile.cells, [0.0; 3]);
+            for chunk in &scratch.chunk_buffers[..chunks] {
+                for (total, part) in self.taken.iter_mut().zip(&chunk.taken) {
+                    add(total, *part);
+                }
+            }
+        }
         self.escaped.last_through = [0.0; 6];
         self.outflow_classes.fill(0.0);
         self.escaped.last_step = h;
@@ -306,6 +332,7 @@ impl Cloud {
             let grain = Grain { particle: n.particle, weight: n.weight, born: t + n.time - start };
             self.fed.injected_mass += self.mass_of(&grain);
             self.settle(grain, n.fate, domain.expect("only walls take a newcomer"), (t, start));
+            self.count_taken(n);
             injected += 1;
         }
         let mut arrivals = newcomers.filter(|n| n.fate == Fate::Inside);
@@ -313,6 +340,7 @@ impl Cloud {
             (cloud.particles[s], cloud.weight[s], cloud.born[s]) = (n.particle, n.weight, t + n.time - start);
             cloud.motion[s] = n.end;
             cloud.fed.injected_mass += cloud.real_mass(s);
+            cloud.count_taken(n);
         };
         let (mut front, mut back, mut end) = (0, holes.len(), self.active);
         while front < back {
@@ -345,6 +373,14 @@ impl Cloud {
         self.fed.refused_last = refused;
         self.fed.fed += schedule.count;
         self.fed.pending = schedule.pending_after();
+    }
+
+    /// Adds what the injected newcomer `n` took from each cell's gas (a refused one takes
+    /// nothing: it never was in the cloud).
+    fn count_taken(&mut self, n: &injection::Newcomer) {
+        for &(k, momentum) in &n.taken {
+            add(&mut self.taken[k], momentum);
+        }
     }
 
     /// Exchanges the parcels in slots `a` and `b`.
@@ -432,55 +468,191 @@ fn scalar_chunk(
     Ok(steps)
 }
 
-/// Exponential Euler at internal step `step` over one chunk, across the parcels in vector lanes
-/// ([`batch::exponential_euler`]): the same steps as [`scalar_chunk`], to 1e-14 of the terms
-/// each result is summed from.
-fn lanes_chunk(
-    old: &[Motion],
-    new: &mut [Motion],
-    particles: &[[f64; 2]],
+/// What the parcels of one chunk are, and what their step in a fluid per cell writes.
+struct CellChunk<'c> {
+    /// Each parcel's radius and density.
+    particles: &'c [[f64; 2]],
+    /// Each parcel's real particles per `parcel_size`.
+    weights: &'c [f64],
+    /// Real particles per parcel.
+    parcel_size: f64,
+}
+
+/// Advances the parcels of one chunk through the cells of `profile` (`cells.rs`), each by its own
+/// copy of `template`, and takes those that end outside the domain through the walls from their
+/// last leg, pushing their fates; adds the momentum each leg took from its cell's gas to
+/// `buffers.taken`. Returns their internal steps, or the first failing parcel (in the chunk) and
+/// its error.
+fn cells_chunk(
+    (old, new): (&[Motion], &mut [Motion]),
+    chunk: &CellChunk,
     frozen: &Frozen,
+    (profile, template): (&Profile, Integrator),
+    boundary: Option<Boundary>,
+    buffers: &mut ChunkBuffers,
+) -> Result<u64, (usize, SolveError)> {
+    let (taken, fates) = (&mut buffers.taken, &mut buffers.fates);
+    taken.clear();
+    taken.resize(profile.cells, [0.0; 3]);
+    let mut steps = 0;
+    for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
+        let p = &chunk.particles[j];
+        let real = chunk.parcel_size * chunk.weights[j] * Particle { radius: p[0], density: p[1] }.mass();
+        let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
+        let passage = cells::advance(*before, p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
+        *m = passage.end;
+        steps += passage.steps;
+        let k = passage.cell;
+        match boundary {
+            Some(boundary) if !boundary.domain.contains(m.position) => {
+                let span = (passage.begin, frozen.h);
+                let (end, fate) =
+                    walls::resolve(passage.start, *m, passage.problem, template, span, boundary, &mut |leg| {
+                        ledger(k, leg)
+                    });
+                *m = end;
+                fates.push((j, fate));
+            }
+            _ => ledger(k, (&passage.start, &passage.end, frozen.h - passage.begin)),
+        }
+    }
+    Ok(steps)
+}
+
+/// Exponential Euler at internal step `step` over one chunk in a fluid per cell, in vector lanes:
+/// the parcels of each cell together in the lanes under that cell's fluid; a parcel that ends the
+/// step in another cell than it began in is stepped again through the cells (`cells.rs`), from
+/// its start, so that its crossing is located as [`cells_chunk`] locates it. The rest as there.
+fn cells_lanes_chunk(
+    (old, new): (&[Motion], &mut [Motion]),
+    chunk: &CellChunk,
+    frozen: &Frozen,
+    (profile, template): (&Profile, Integrator),
+    step: Option<f64>,
+    boundary: Option<Boundary>,
+    buffers: &mut ChunkBuffers,
+) -> Result<u64, (usize, SolveError)> {
+    let ChunkBuffers { lanes, fates, taken, by_cell } = buffers;
+    taken.clear();
+    taken.resize(profile.cells, [0.0; 3]);
+    by_cell.clear();
+    by_cell.extend(old.iter().enumerate().map(|(j, m)| (profile.cell_of(m.position[profile.axis]), j)));
+    by_cell.sort_unstable();
+    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), step, lanes)?;
+    // Every lane takes the same number of steps.
+    let each = steps / old.len().max(1) as u64;
+    for (j, before) in old.iter().enumerate() {
+        let m = new[j];
+        let k = profile.cell_of(before.position[profile.axis]);
+        let p = &chunk.particles[j];
+        let real = chunk.parcel_size * chunk.weights[j] * Particle { radius: p[0], density: p[1] }.mass();
+        let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
+        let crossed = profile.cell_of(m.position[profile.axis]) != k;
+        let outside = boundary.is_some_and(|b| !b.domain.contains(m.position));
+        if !(crossed || outside) {
+            // The usual case: the parcel stayed in its cell, its one leg the lanes'.
+            ledger(k, (before, &m, frozen.h));
+            continue;
+        }
+        let passage = if crossed {
+            let passage =
+                cells::advance(old[j], p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
+            steps = steps - each + passage.steps;
+            new[j] = passage.end;
+            passage
+        } else {
+            let problem = frozen.problem_in(p, k);
+            cells::Passage { start: old[j], begin: 0.0, problem, end: m, cell: k, steps: each }
+        };
+        match boundary {
+            Some(boundary) if !boundary.domain.contains(new[j].position) => {
+                let span = (passage.begin, frozen.h);
+                let cell = passage.cell;
+                let (end, fate) =
+                    walls::resolve(passage.start, new[j], passage.problem, template, span, boundary, &mut |leg| {
+                        ledger(cell, leg)
+                    });
+                new[j] = end;
+                fates.push((j, fate));
+            }
+            _ => ledger(passage.cell, (&passage.start, &new[j], frozen.h - passage.begin)),
+        }
+    }
+    Ok(steps)
+}
+
+/// `b` added to `a`, component by component.
+pub(super) fn add(a: &mut [f64; 3], b: [f64; 3]) {
+    for (x, y) in a.iter_mut().zip(b) {
+        *x += y;
+    }
+}
+
+/// Exponential Euler at internal step `step` over one chunk in the fluid of `cell` (0 for a
+/// uniform one), across the parcels in vector lanes ([`batch::exponential_euler`]): the same
+/// steps as [`scalar_chunk`], to 1e-14 of the terms each result is summed from.
+fn lanes_chunk(
+    (old, new): (&[Motion], &mut [Motion]),
+    particles: &[[f64; 2]],
+    (frozen, by_cell): (&Frozen, Option<&[(usize, usize)]>),
     step: Option<f64>,
     buffers: &mut batch::Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
+    // Lane i holds parcel `parcel(i)`, in the fluid of `cell(i)`: in a uniform fluid parcel i in
+    // cell 0, in a fluid per cell the parcels in the order of their cells.
+    let parcel = |i: usize| by_cell.map_or(i, |order| order[i].1);
+    let cell = |i: usize| by_cell.map_or(0, |order| order[i].0);
     let mut coefficients = [[0.0; CHUNK]; 6];
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
-    for (j, (m, p)) in old.iter().zip(particles).enumerate() {
-        let problem = frozen.problem(p);
-        coefficients[0][j] = problem.drag.stokes_coefficient;
-        coefficients[1][j] = problem.drag.reynolds_per_speed;
-        coefficients[2][j] = problem.drag.inverse_mass;
+    for i in 0..n {
+        let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
+        let problem = frozen.problem_in(p, cell(i));
+        coefficients[0][i] = problem.drag.stokes_coefficient;
+        coefficients[1][i] = problem.drag.reynolds_per_speed;
+        coefficients[2][i] = problem.drag.inverse_mass;
         for c in 0..3 {
-            coefficients[3 + c][j] = problem.forcing[c];
-            position[c][j] = m.position[c];
-            velocity[c][j] = m.velocity[c];
+            coefficients[3 + c][i] = problem.forcing[c];
+            position[c][i] = m.position[c];
+            velocity[c][i] = m.velocity[c];
         }
     }
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
-    let problem = BatchProblem {
-        law: frozen.forces.drag,
-        stokes_coefficient: &stokes[..n],
-        reynolds_per_speed: &reynolds[..n],
-        inverse_mass: &inverse_mass[..n],
-        forcing: [&fx[..n], &fy[..n], &fz[..n]],
-        fluid_velocity: frozen.fluid.velocity.into(),
-        fluid_acceleration: frozen.a_f.into(),
-    };
     let [px, py, pz] = &mut position;
     let [vx, vy, vz] = &mut velocity;
-    let state = BatchState {
-        position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
-        velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
-    };
-    let steps = batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)?;
-    for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
-        *m = Motion {
-            position: [position[0][j], position[1][j], position[2][j]],
-            velocity: [velocity[0][j], velocity[1][j], velocity[2][j]],
-            ..*before
+    // Each run of lanes of one cell under that cell's fluid.
+    let mut steps = 0;
+    let mut start = 0;
+    while start < n {
+        let end = (start..n).find(|&i| cell(i) != cell(start)).unwrap_or(n);
+        let (fluid, a_f) = frozen.field.in_cell(cell(start));
+        let lanes = start..end;
+        let problem = BatchProblem {
+            law: frozen.forces.drag,
+            stokes_coefficient: &stokes[lanes.clone()],
+            reynolds_per_speed: &reynolds[lanes.clone()],
+            inverse_mass: &inverse_mass[lanes.clone()],
+            forcing: [&fx[lanes.clone()], &fy[lanes.clone()], &fz[lanes.clone()]],
+            fluid_velocity: fluid.velocity.into(),
+            fluid_acceleration: a_f.into(),
+        };
+        let state = BatchState {
+            position: [&mut px[lanes.clone()], &mut py[lanes.clone()], &mut pz[lanes.clone()]],
+            velocity: [&mut vx[lanes.clone()], &mut vy[lanes.clone()], &mut vz[lanes.clone()]],
+        };
+        let done = batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)
+            .map_err(|(i, e)| (parcel(start + i), e))?;
+        steps += done * (end - start) as u64;
+        start = end;
+    }
+    for i in 0..n {
+        let j = parcel(i);
+        new[j] = Motion {
+            position: [position[0][i], position[1][i], position[2][i]],
+            velocity: [velocity[0][i], velocity[1][i], velocity[2][i]],
+            ..old[j]
         };
     }
-    Ok(steps * n as u64)
+    Ok(steps)
 }

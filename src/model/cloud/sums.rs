@@ -7,7 +7,7 @@ use rayon::prelude::*;
 use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::Problem;
 
-use super::{CHUNK, Cloud, Motion};
+use super::{CHUNK, Cloud, FluidField, Motion};
 
 /// The cloud outputs that depend on the motion and the inputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -74,18 +74,33 @@ struct Sums {
 }
 
 impl Cloud {
-    /// The cloud outputs now, in `fluid` (accelerating at `a_f`) under `forces`; summed on `pool`
-    /// if there is one (the caller asks for one where [`Cloud::is_parallel`]).
-    pub fn aggregates(&self, fluid: &Fluid, forces: &Forces, a_f: Vec3, pool: Option<&ThreadPool>) -> Aggregates {
+    /// The cloud outputs now, in `field` (each parcel in the fluid where it is) under `forces`;
+    /// summed on `pool` if there is one (the caller asks for one where [`Cloud::is_parallel`]).
+    pub fn aggregates(&self, field: &FluidField, forces: &Forces, pool: Option<&ThreadPool>) -> Aggregates {
+        self.sums(field, 0, forces, pool).0
+    }
+
+    /// The cloud outputs now, as [`Cloud::aggregates`], and those of each of `cells` cells of
+    /// `field` (none for 0), each parcel counted in the cell it is in: one pass over the parcels.
+    pub fn sums(
+        &self,
+        field: &FluidField,
+        cells: usize,
+        forces: &Forces,
+        pool: Option<&ThreadPool>,
+    ) -> (Aggregates, CellSums) {
         let active = self.active;
+        let n = self.parcel_size;
         // Each parcel's terms times its weight: 1 for the parcels drawn at the start, so that
         // their sums keep their bits (x·1 = x).
         type Chunk<'c> = ((&'c [Motion], &'c [[f64; 2]]), &'c [f64]);
         let sums = |((motion, particles), weights): Chunk| {
-            let mut s = Sums::default();
+            let (mut s, mut by_cell) = (Sums::default(), CellSums::zeros(cells));
             for ((m, p), &w) in motion.iter().zip(particles).zip(weights) {
                 let particle = Particle { radius: p[0], density: p[1] };
                 let v = Vec3::from(m.velocity);
+                let k = field.cell(&m.position);
+                let (fluid, a_f) = field.in_cell(k);
                 let c = Coupling::of(&particle, v, fluid, forces, a_f);
                 let mass = w * particle.mass();
                 s.mass += mass;
@@ -95,11 +110,19 @@ impl Cloud {
                 s.max_reynolds = s.max_reynolds.max(c.reynolds);
                 s.coupled += w * c.coupled;
                 s.coefficient += w * c.coefficient;
+                if cells > 0 {
+                    by_cell.count[k] += 1.0;
+                    by_cell.holdup[k] += n * mass;
+                    by_cell.force_coefficient[k] += n * w * c.coefficient;
+                    for (f, coupled) in by_cell.force_on_fluid[k].iter_mut().zip(c.coupled.iter()) {
+                        *f -= n * w * coupled;
+                    }
+                }
             }
-            s
+            (s, by_cell)
         };
         let (motion, particles, weights) = (&self.motion[..active], &self.particles[..active], &self.weight[..active]);
-        let partial: Vec<Sums> = match pool {
+        let partial: Vec<(Sums, CellSums)> = match pool {
             Some(pool) => pool.install(|| {
                 motion
                     .par_chunks(CHUNK)
@@ -111,8 +134,9 @@ impl Cloud {
             _ => motion.chunks(CHUNK).zip(particles.chunks(CHUNK)).zip(weights.chunks(CHUNK)).map(sums).collect(),
         };
         // Combined in chunk order, whatever thread computed each chunk.
-        let mut total = Sums::default();
-        for s in partial {
+        let (mut total, mut by_cell) = (Sums::default(), CellSums::zeros(cells));
+        for (s, cell_sums) in partial {
+            by_cell.add(&cell_sums);
             total.mass += s.mass;
             total.moment += s.moment;
             total.momentum += s.momentum;
@@ -122,8 +146,7 @@ impl Cloud {
             total.coefficient += s.coefficient;
         }
         let mean = |sum: Vec3| if total.mass > 0.0 { (sum / total.mass).into() } else { [0.0; 3] };
-        let n = self.parcel_size;
-        Aggregates {
+        let aggregates = Aggregates {
             mass: n * total.mass,
             mean_position: mean(total.moment),
             mean_velocity: mean(total.momentum),
@@ -131,6 +154,42 @@ impl Cloud {
             max_reynolds: total.max_reynolds,
             force_on_fluid: (-n * total.coupled).into(),
             force_coefficient: n * total.coefficient,
+        };
+        (aggregates, by_cell)
+    }
+}
+
+/// The cloud outputs per cell of a fluid profile, each indexed by the cell (from 0).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CellSums {
+    /// Parcels in each cell.
+    pub count: Vec<f64>,
+    /// Mass of the real particles in each cell \[kg\].
+    pub holdup: Vec<f64>,
+    /// The force of each cell's parcels on its fluid \[N\].
+    pub force_on_fluid: Vec<[f64; 3]>,
+    /// Σ parcel_size·weight·k·(1 + α) over each cell's parcels \[kg/s\].
+    pub force_coefficient: Vec<f64>,
+}
+
+impl CellSums {
+    fn zeros(cells: usize) -> CellSums {
+        CellSums {
+            count: vec![0.0; cells],
+            holdup: vec![0.0; cells],
+            force_on_fluid: vec![[0.0; 3]; cells],
+            force_coefficient: vec![0.0; cells],
+        }
+    }
+
+    fn add(&mut self, other: &CellSums) {
+        for k in 0..self.count.len() {
+            self.count[k] += other.count[k];
+            self.holdup[k] += other.holdup[k];
+            self.force_coefficient[k] += other.force_coefficient[k];
+            for c in 0..3 {
+                self.force_on_fluid[k][c] += other.force_on_fluid[k][c];
+            }
         }
     }
 }

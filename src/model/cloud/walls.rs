@@ -8,7 +8,7 @@
 use crate::scene::{CloudDomain, Face, WallLaw};
 use crate::solver::{Integrator, Method, Problem};
 
-use super::{Boundary, Motion, crossing};
+use super::{Boundary, Leg, Motion, crossing};
 
 /// At most this many bounces of one parcel in one step; then it rests on the wall.
 const MAX_BOUNCES: usize = 8;
@@ -33,7 +33,8 @@ pub(super) enum Fate {
 
 /// The parcel that was at `start` at time `begin` of the step (`span` = (begin, h)) and ended
 /// it at `end`, outside the domain, under `problem` (seen from `begin`) with `template`'s method:
-/// its motion at the step's end, or where it left or stopped, and its fate.
+/// its motion at the step's end, or where it left or stopped, and its fate. Each leg of its
+/// integration that it keeps goes to `ledger` (from, to, how long; not what a wall does to it).
 pub(super) fn resolve(
     mut start: Motion,
     mut end: Motion,
@@ -41,13 +42,19 @@ pub(super) fn resolve(
     template: Integrator,
     (mut begin, h): (f64, f64),
     boundary: Boundary,
+    ledger: &mut impl FnMut(Leg),
 ) -> (Motion, Fate) {
     let domain = boundary.domain;
     for bounce in 0.. {
         let rest = h - begin;
         let (time, face, mut at) = match crossing::locate(&start, &end, &problem, template, rest, domain) {
-            Some(c) => (c.time, c.face, c.motion),
+            Some(c) => {
+                ledger((&start, &c.motion, c.time));
+                (c.time, c.face, c.motion)
+            }
             None => {
+                // The motion kept is the end of the whole integration.
+                ledger((&start, &end, rest));
                 let (time, face) = straight_crossing(&start, &end, domain, rest);
                 (time, face, end)
             }
@@ -86,6 +93,7 @@ pub(super) fn resolve(
                 let mut after = at;
                 after.remember(&state, &integrator);
                 if domain.contains(after.position) {
+                    ledger((&at, &after, rest));
                     return (after, Fate::Inside);
                 }
                 (start, end) = (at, after);

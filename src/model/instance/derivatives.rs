@@ -164,8 +164,12 @@ impl Instance {
     ) -> Result<f64, NoRate> {
         let parcel = || {
             let i = parcel.expect("a per-parcel variable has a parcel");
-            let problem = Problem::new(&cloud.particle_of(i), &self.fluid(), &self.forces(), self.fluid_acceleration());
-            Rates::of(&problem, Vec3::from(cloud.motion_of(i).velocity))
+            let m = cloud.motion_of(i);
+            let problem = self.with_field(|field| {
+                let (fluid, a_f) = field.at(&m.position);
+                Problem::new(&cloud.particle_of(i), fluid, &self.forces(), a_f)
+            });
+            Rates::of(&problem, Vec3::from(m.velocity))
         };
         let mut sums = || *aggregates.get_or_insert_with(|| self.aggregates(cloud));
         Ok(match computed {
@@ -175,8 +179,8 @@ impl Instance {
             Computed::ParcelReynolds => parcel().reynolds,
             Computed::CloudMeanPosition => sums().mean_velocity[c],
             Computed::CloudMeanVelocity => sums().mean_acceleration[c],
-            // Constant between the steps in which parcels escape (an outlet's flow is that of the
-            // last step, held until the next).
+            // Constant between the steps in which parcels escape (an outlet's flow and a cell's
+            // momentum source are the last step's, held until the next).
             Computed::CloudMass
             | Computed::CloudEscapedMass
             | Computed::EscapedThrough(_)
@@ -188,11 +192,19 @@ impl Instance {
             | Computed::InletInjectedMass
             | Computed::InletRefusedMass
             | Computed::InletPendingMass
+            | Computed::CellMomentumSource
             | Computed::CloudMeanResidenceTime => 0.0,
-            Computed::CloudMaxReynolds | Computed::CloudForceOnFluid | Computed::CloudForceCoefficient => {
+            // A cell's sums jump where a parcel crosses a face.
+            Computed::CloudMaxReynolds
+            | Computed::CloudForceOnFluid
+            | Computed::CloudForceCoefficient
+            | Computed::CellHoldup
+            | Computed::CellForceOnFluid
+            | Computed::CellForceCoefficient => {
                 return Err(NoRate::NotProvided);
             }
             Computed::SolverSteps
+            | Computed::CellCount
             | Computed::CloudCount
             | Computed::CloudEscapedCount
             | Computed::ParcelRadius

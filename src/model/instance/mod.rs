@@ -15,6 +15,7 @@ use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::solver::{Integrator, MethodKind, Problem};
 
 use super::body::Body;
+use super::cloud::FluidField;
 use super::layout::{Layout, Quantity};
 use super::lifecycle::{Call, States};
 use super::logging::{LogCategory, LogSink, Status};
@@ -81,8 +82,9 @@ pub struct Instance {
     pub(super) master_tolerance: Option<f64>,
     pub(super) solver: Integrator,
     /// du_f/dt of the fluid velocity inputs over the next step (fmi2SetRealInputDerivatives),
-    /// per component where the master gave one since it last set the value.
-    pub(super) input_derivatives: [Option<f64>; 3],
+    /// per component (of each cell, `3·k + c`) where the master gave one since it last set the
+    /// value.
+    pub(super) input_derivatives: Vec<Option<f64>>,
     /// FMU states held for the master, by handle. The handle is what the master sees as its
     /// `fmi2FMUstate` pointer, so a foreign or freed pointer is an unknown handle, never memory.
     pub(super) fmu_states: BTreeMap<u64, HeldState>,
@@ -90,6 +92,19 @@ pub struct Instance {
     /// The threads a cloud's step and sums run on (started at the first parallel step, joined
     /// when the instance is dropped).
     workers: Workers,
+    /// Each cell's fluid for a cloud's step, kept so that a step allocates nothing.
+    gas: Gas,
+}
+
+/// The fluid inputs of a cloud's step, cell by cell (one cell for a uniform fluid).
+#[derive(Debug, Default)]
+pub(super) struct Gas {
+    /// Each cell's fluid at the step's start.
+    fluids: Vec<Fluid>,
+    /// Each cell's fluid acceleration over the step \[m/s²\].
+    accelerations: Vec<Vec3>,
+    /// Each cell's fluid velocity extrapolated to the step's end, `3·k + c` \[m/s\].
+    ends: Vec<f64>,
 }
 
 /// The FMU states an instance keeps at most, so that a master that never frees them cannot
@@ -116,10 +131,11 @@ impl Instance {
             stop_time: None,
             master_tolerance: None,
             solver: Integrator::new(MethodKind::ExponentialRosenbrock, 1e-9, None),
-            input_derivatives: [None; 3],
+            input_derivatives: Vec::new(),
             fmu_states: BTreeMap::new(),
             last_handle: 0,
             workers: Workers::default(),
+            gas: Gas::default(),
         };
         instance.restore_start();
         instance
@@ -298,12 +314,19 @@ impl Instance {
         })
     }
 
-    /// The fluid as the inputs describe it now.
+    /// The fluid as the inputs describe it now (of the first cell, in a scene with a profile).
     pub fn fluid(&self) -> Fluid {
+        self.fluid_in(0)
+    }
+
+    /// The fluid of cell `k` (from 0) as the inputs describe it now.
+    pub fn fluid_in(&self, k: usize) -> Fluid {
+        let at = |q: Quantity| self.layout.vr(q).expect("every scene has the fluid inputs") as usize;
+        let v = at(Quantity::FluidVelocity) + 3 * k;
         Fluid {
-            velocity: self.vector(Quantity::FluidVelocity).expect("every scene has the fluid velocity"),
-            density: self.required(Quantity::FluidDensity),
-            viscosity: self.required(Quantity::FluidViscosity),
+            velocity: Vec3::from_column_slice(&self.values[v..v + 3]),
+            density: self.values[at(Quantity::FluidDensity) + k],
+            viscosity: self.values[at(Quantity::FluidViscosity) + k],
         }
     }
 
@@ -332,11 +355,29 @@ impl Instance {
 
     /// The fluid acceleration a_f over the next step: the fluid velocity's input derivative
     /// where the master gave one, else the `fluid.acceleration.*` input where the scene has it,
-    /// else 0.
+    /// else 0 (of the first cell, in a scene with a profile).
     pub fn fluid_acceleration(&self) -> Vec3 {
+        self.fluid_acceleration_in(0)
+    }
+
+    /// The fluid acceleration of cell `k` over the next step, as [`Instance::fluid_acceleration`].
+    pub fn fluid_acceleration_in(&self, k: usize) -> Vec3 {
         Vec3::from_fn(|c, _| {
-            self.input_derivatives[c].unwrap_or_else(|| self.quantity(Quantity::FluidAcceleration, c).unwrap_or(0.0))
+            let j = 3 * k + c;
+            self.input_derivatives[j].unwrap_or_else(|| self.quantity(Quantity::FluidAcceleration, j).unwrap_or(0.0))
         })
+    }
+
+    /// Calls `f` with the fluid the cloud's parcels see now: uniform, or one per cell.
+    pub(super) fn with_field<R>(&self, f: impl FnOnce(FluidField) -> R) -> R {
+        match &self.layout.profile {
+            None => f(FluidField::Uniform { fluid: &self.fluid(), a_f: self.fluid_acceleration() }),
+            Some(profile) => {
+                let fluids: Vec<Fluid> = (0..profile.cells).map(|k| self.fluid_in(k)).collect();
+                let a_f: Vec<Vec3> = (0..profile.cells).map(|k| self.fluid_acceleration_in(k)).collect();
+                f(FluidField::Cells { profile, fluids: &fluids, a_f: &a_f })
+            }
+        }
     }
 
     /// The problem of the next step of a one-particle scene: the particle, the fluid and the

@@ -21,7 +21,7 @@ impl Instance {
         self.stop_time = None;
         self.master_tolerance = None;
         self.solver = self.configured_integrator();
-        self.input_derivatives = [None; 3];
+        self.input_derivatives = vec![None; 3 * self.layout.cells()];
         self.steps = 0;
         // Loaded from the start values as they are when initialization first needs them.
         self.body = Body::Unloaded;

@@ -6,14 +6,14 @@ use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
 use super::super::body::Body;
-use super::super::cloud::{Boundary, Failing, Feed, Step};
+use super::super::cloud::{Boundary, Failing, Feed, FluidField, Step};
 use super::super::layout::{Layout, Quantity};
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
 use super::super::variables::Causality;
 #[cfg(feature = "fault-injection")]
 use super::INJECTED_FAULT_STEP;
-use super::{CallResult, Failure, Instance, Status, TIME_TOLERANCE};
+use super::{CallResult, Failure, Gas, Instance, Status, TIME_TOLERANCE};
 
 impl Instance {
     /// fmi2DoStep: advances from `t` (which must be the FMU's time) by `h`.
@@ -128,16 +128,35 @@ impl Instance {
     /// fmi2DoStep of a cloud scene, the step's arguments checked: every parcel by its own
     /// integrator (see [`super::cloud`]).
     fn step_cloud(&mut self, t: f64, h: f64) -> CallResult {
-        let fluid = self.fluid();
-        let a_f = self.fluid_acceleration();
-        let fluid_end = fluid.velocity + a_f * h;
-        if !fluid_end.iter().all(|c| c.is_finite()) {
-            return Err(Failure::error(format!(
-                "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
-                Decimal(t + h),
-                Decimals(fluid.velocity.as_slice()),
-                Decimals(a_f.as_slice())
-            )));
+        // The inputs of each cell, in buffers the instance keeps (a step allocates nothing).
+        let mut gas = std::mem::take(&mut self.gas);
+        gas.fluids.clear();
+        gas.accelerations.clear();
+        for k in 0..self.layout.cells() {
+            gas.fluids.push(self.fluid_in(k));
+            gas.accelerations.push(self.fluid_acceleration_in(k));
+        }
+        let result = self.step_cloud_in(t, h, &mut gas);
+        self.gas = gas;
+        result
+    }
+
+    /// [`Instance::step_cloud`] with each cell's fluid and acceleration in `gas`.
+    fn step_cloud_in(&mut self, t: f64, h: f64, gas: &mut Gas) -> CallResult {
+        let Gas { fluids, accelerations, ends: fluid_end } = gas;
+        let cells = fluids.len();
+        fluid_end.clear();
+        for (fluid, a_f) in fluids.iter().zip(accelerations.iter()) {
+            let end = fluid.velocity + a_f * h;
+            if !end.iter().all(|c| c.is_finite()) {
+                return Err(Failure::error(format!(
+                    "the fluid velocity extrapolated to t = {} s overflows f64 (velocity {} m/s, acceleration {} m/s2)",
+                    Decimal(t + h),
+                    Decimals(fluid.velocity.as_slice()),
+                    Decimals(a_f.as_slice())
+                )));
+            }
+            fluid_end.extend(end.iter());
         }
         let forces = self.forces();
         let layout = Arc::clone(&self.layout);
@@ -147,16 +166,12 @@ impl Instance {
             friction: self.quantity(Quantity::WallFriction, 0).unwrap_or(0.0),
         });
         let feed = self.feed(&layout);
-        let step = Step {
-            fluid: &fluid,
-            forces: &forces,
-            a_f,
-            template: self.solver,
-            h,
-            boundary,
-            feed,
-            times: (t, self.start_time),
+        let field = match &layout.profile {
+            None => FluidField::Uniform { fluid: &fluids[0], a_f: accelerations[0] },
+            Some(profile) => FluidField::Cells { profile, fluids, a_f: accelerations },
         };
+        let step =
+            Step { field, forces: &forces, template: self.solver, h, boundary, feed, times: (t, self.start_time) };
         let threads = self.threads();
         let Body::Cloud(cloud) = &mut self.body else { unreachable!("do_step steps a cloud scene's cloud here") };
         let parallel = cloud.is_parallel();
@@ -194,7 +209,7 @@ impl Instance {
             });
         }
         let first = self.layout.vr(Quantity::FluidVelocity).expect("every scene has the fluid velocity") as usize;
-        self.values[first..first + 3].copy_from_slice(fluid_end.as_slice());
+        self.values[first..first + 3 * cells].copy_from_slice(fluid_end);
         self.time = t + h;
         self.log(Status::Ok, LogCategory::Solver, || {
             let Body::Cloud(cloud) = &self.body else { unreachable!("a cloud scene's body is its cloud") };

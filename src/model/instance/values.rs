@@ -6,7 +6,7 @@ use crate::physics::Vec3;
 use crate::solver::State;
 
 use super::super::body::Body;
-use super::super::cloud::{Aggregates, Cloud, Coupling};
+use super::super::cloud::{Aggregates, CellSums, Cloud, Coupling};
 use super::super::layout::{Computed, Entry, Quantity, Variable};
 use super::super::lifecycle::States;
 use super::super::variables::{BaseType, Causality, Unit};
@@ -19,6 +19,8 @@ struct Cache {
     drag: Option<(Vec3, f64)>,
     /// The cloud outputs.
     cloud: Option<Aggregates>,
+    /// The cloud outputs per cell of the fluid profile.
+    cells: Option<CellSums>,
 }
 
 /// `value` of `var` with its unit, for messages.
@@ -60,14 +62,29 @@ impl Instance {
 
     /// The outputs of `cloud` now (computed once per call that reads any).
     pub(super) fn aggregates(&self, cloud: &Cloud) -> Aggregates {
-        let (fluid, forces, a_f) = (self.fluid(), self.forces(), self.fluid_acceleration());
-        self.workers.run(self.threads(), cloud.is_parallel(), |pool| cloud.aggregates(&fluid, &forces, a_f, pool))
+        let forces = self.forces();
+        self.with_field(|field| {
+            self.workers.run(self.threads(), cloud.is_parallel(), |pool| cloud.aggregates(&field, &forces, pool))
+        })
     }
 
-    /// What parcel `i` of `cloud` puts on the fluid, and its drag.
+    /// The outputs of `cloud` now and per cell of the fluid profile (none without one), in one
+    /// pass.
+    fn all_sums(&self, cloud: &Cloud) -> (Aggregates, CellSums) {
+        let forces = self.forces();
+        let cells = self.layout.profile.as_ref().map_or(0, |p| p.cells);
+        self.with_field(|field| {
+            self.workers.run(self.threads(), cloud.is_parallel(), |pool| cloud.sums(&field, cells, &forces, pool))
+        })
+    }
+
+    /// What parcel `i` of `cloud` puts on the fluid where it is, and its drag.
     fn coupling(&self, cloud: &Cloud, i: usize) -> Coupling {
-        let v = Vec3::from(cloud.motion_of(i).velocity);
-        Coupling::of(&cloud.particle_of(i), v, &self.fluid(), &self.forces(), self.fluid_acceleration())
+        let m = cloud.motion_of(i);
+        self.with_field(|field| {
+            let (fluid, a_f) = field.at(&m.position);
+            Coupling::of(&cloud.particle_of(i), Vec3::from(m.velocity), fluid, &self.forces(), a_f)
+        })
     }
 
     /// The value of `vr`, which holds `quantity`, component `c`, of `parcel` for a per-parcel
@@ -137,7 +154,11 @@ impl Instance {
             | Computed::CloudMaxReynolds
             | Computed::CloudForceOnFluid
             | Computed::CloudForceCoefficient => {
-                let a = *cache.cloud.get_or_insert_with(|| self.aggregates(cloud));
+                if cache.cloud.is_none() {
+                    let (totals, cells) = self.all_sums(cloud);
+                    (cache.cloud, cache.cells) = (Some(totals), Some(cells));
+                }
+                let a = cache.cloud.expect("just computed");
                 match computed {
                     Computed::CloudMass => a.mass,
                     Computed::CloudMeanPosition => a.mean_position[c],
@@ -145,6 +166,23 @@ impl Instance {
                     Computed::CloudMaxReynolds => a.max_reynolds,
                     Computed::CloudForceOnFluid => a.force_on_fluid[c],
                     _ => a.force_coefficient,
+                }
+            }
+            Computed::CellMomentumSource => cloud.momentum_source(c / 3)[c % 3],
+            Computed::CellCount
+            | Computed::CellHoldup
+            | Computed::CellForceOnFluid
+            | Computed::CellForceCoefficient => {
+                if cache.cells.is_none() {
+                    let (totals, cells) = self.all_sums(cloud);
+                    (cache.cloud, cache.cells) = (Some(totals), Some(cells));
+                }
+                let cells = cache.cells.as_ref().expect("just computed");
+                match computed {
+                    Computed::CellCount => cells.count[c],
+                    Computed::CellHoldup => cells.holdup[c],
+                    Computed::CellForceOnFluid => cells.force_on_fluid[c / 3][c % 3],
+                    _ => cells.force_coefficient[c],
                 }
             }
             particle_only @ (Computed::Position | Computed::Velocity | Computed::DragForce | Computed::Reynolds) => {

@@ -19,7 +19,7 @@ use std::borrow::Cow;
 use std::ops::Range;
 
 use crate::physics::{DragLaw, EffectKind};
-use crate::scene::{CloudScene, Domain};
+use crate::scene::{CloudScene, Domain, Profile};
 
 use super::variables::{BaseType, Causality, Initial, Unit, Variability};
 use parcels::{ParcelBlock, named, parcel_name};
@@ -70,6 +70,8 @@ pub struct Layout {
     pub effects: Vec<EffectVariables>,
     /// The cloud, in a cloud scene: what its parcels are drawn from.
     pub cloud: Option<CloudScene>,
+    /// The fluid's cells, in a scene with `[fluid.profile]`: then the fluid inputs are per cell.
+    pub profile: Option<Profile>,
     /// Every variable but the per-parcel ones, indexed by value reference.
     pub variables: Vec<Variable>,
     /// The per-parcel variables, after all the others: value reference
@@ -109,6 +111,11 @@ impl Layout {
     /// [`Quantity::shared`] one).
     pub fn vr(&self, quantity: Quantity) -> Option<u32> {
         self.offsets[quantity.index()]
+    }
+
+    /// The number of cells of the fluid inputs: the profile's, or 1 for a uniform fluid.
+    pub fn cells(&self) -> usize {
+        self.profile.as_ref().map_or(1, |p| p.cells)
     }
 
     /// Number of variables (value references 0..len).

@@ -269,6 +269,20 @@ quantities! {
     /// Output, per residence-time class (the component is the class): mass that left through the
     /// top face \[kg\].
     OutletResidenceMassTop: 1, Some(Computed::OutletResidenceMass(Face::Top));
+    /// Output, per cell of the fluid profile (the component is the cell): parcels in the cell.
+    CellCount: 1, Some(Computed::CellCount);
+    /// Output, per cell of the fluid profile (the component is the cell): mass of the real
+    /// particles in the cell \[kg\].
+    CellHoldup: 1, Some(Computed::CellHoldup);
+    /// Output, per cell of the fluid profile (component `3·k + c`): the force of the cell's
+    /// parcels on its fluid \[N\].
+    CellForceOnFluid: 3, Some(Computed::CellForceOnFluid);
+    /// Output, per cell of the fluid profile (the component is the cell): the drag's implicit
+    /// coefficient of the cell's parcels \[kg/s\].
+    CellForceCoefficient: 1, Some(Computed::CellForceCoefficient);
+    /// Output, per cell of the fluid profile (component `3·k + c`): the momentum the gas of the
+    /// cell received from the parcels over the last step, divided by the step \[N\].
+    CellMomentumSource: 3, Some(Computed::CellMomentumSource);
 }
 
 /// The outputs the FMU computes (from the motion, the inputs and the parameters); every other
@@ -336,6 +350,16 @@ pub enum Computed {
     /// The `OutletResidenceMass*` quantities: what left through one face in one residence-time
     /// class.
     OutletResidenceMass(Face),
+    /// [`Quantity::CellCount`].
+    CellCount,
+    /// [`Quantity::CellHoldup`].
+    CellHoldup,
+    /// [`Quantity::CellForceOnFluid`].
+    CellForceOnFluid,
+    /// [`Quantity::CellForceCoefficient`].
+    CellForceCoefficient,
+    /// [`Quantity::CellMomentumSource`].
+    CellMomentumSource,
 }
 
 impl Quantity {

@@ -319,6 +319,17 @@ impl Forces {
         balance.finish(particle, fluid_acceleration)
     }
 
+    /// The forces on `particle` in `fluid` that are not exchanged with the fluid \[N\]: its weight
+    /// and buoyancy, m·g·(1 − ρf/ρp) (m·g without buoyancy, nothing without gravity). Every
+    /// other force on it, the drag, the pressure gradient and the added mass, the fluid feels
+    /// back ([`Forces::coupled`]).
+    pub fn body_force(&self, particle: &Particle, fluid: &Fluid) -> Vec3 {
+        let context = Context { particle, fluid, fluid_acceleration: Vec3::zeros() };
+        let mut balance = Balance::new(self.drag, particle, fluid);
+        self.contribute(&context, &mut balance);
+        balance.gravity.map_or_else(Vec3::zeros, |g| g * (balance.weight_factor * particle.mass()))
+    }
+
     /// The forces on one particle that the fluid feels back \[N\] (the force on the fluid is
     /// minus this): `drag`, the drag on the particle, plus each effect's share
     /// ([`Effect::fluid_force`]) for a particle whose velocity changes at `acceleration`.

@@ -263,6 +263,9 @@ pub(super) fn declare_cloud_outputs(
             b.declare(with(d, deps))?;
         }
     }
+    if let Some(profile) = &b.scene.fluid.profile {
+        declare_cell_outputs(b, profile.cells, &motion, &coupled, drag_depends)?;
+    }
     if outputs.escaped
         && let Some(domain) = &cloud.domain
     {
@@ -517,4 +520,83 @@ fn class_range(edges: &[f64], k: usize, unit: &str) -> String {
         (Some(lo), None) => format!("from {} up", value(lo)),
         (None, None) => unreachable!("a class has an edge"),
     }
+}
+
+/// The cloud outputs per cell of a fluid profile of `cells` cells (where the scene has their
+/// totals): `cloud.count[k]`, `cloud.holdup[k]`, `cloud.force_on_fluid[k].x|y|z`,
+/// `cloud.force_coefficient[k]`, each summing the parcels in its cell (so that Σ_k is the
+/// total), and with the force `cloud.momentum_source[k].x|y|z`, the last step's exchange.
+fn declare_cell_outputs(
+    b: &mut Builder,
+    cells: usize,
+    motion: &[u32],
+    coupled: &[u32],
+    drag_depends: &[u32],
+) -> Result<(), SceneError> {
+    use Causality::Output;
+    let outputs = b.scene.outputs.cloud;
+    let list: Vec<(bool, Declaration, &[u32])> = vec![
+        (
+            outputs.count,
+            Declaration::new(Quantity::CellCount, "cloud.count", Output, "Parcels in cell {k} of the fluid profile")
+                .base(BaseType::Integer)
+                .domain(Domain::Count),
+            motion,
+        ),
+        (
+            outputs.mass,
+            Declaration::new(
+                Quantity::CellHoldup,
+                "cloud.holdup",
+                Output,
+                "Mass of the real particles in cell {k} of the fluid profile",
+            )
+            .unit(Unit::Kilogram)
+            .domain(Domain::NonNegative),
+            motion,
+        ),
+        (
+            outputs.force_on_fluid,
+            Declaration::new(
+                Quantity::CellForceOnFluid,
+                "cloud.force_on_fluid",
+                Output,
+                "Force of the parcels in cell {k} on the fluid of that cell, {c} component (as cloud.force_on_fluid)",
+            )
+            .unit(Unit::Newton),
+            coupled,
+        ),
+        (
+            outputs.force_coefficient,
+            Declaration::new(
+                Quantity::CellForceCoefficient,
+                "cloud.force_coefficient",
+                Output,
+                "cloud.force_coefficient of the parcels in cell {k}: the linearisation of that cell's force",
+            )
+            .unit(Unit::KilogramPerSecond)
+            .domain(Domain::NonNegative),
+            drag_depends,
+        ),
+        (
+            outputs.force_on_fluid,
+            Declaration::new(
+                Quantity::CellMomentumSource,
+                "cloud.momentum_source",
+                Output,
+                "Momentum the gas of cell {k} received from the parcels over the last step, divided by the step, {c} \
+                 component: the impulse average of the force on the fluid (minus the parcels' change of momentum \
+                 less the impulse of gravity and buoyancy)",
+            )
+            .unit(Unit::Newton),
+            coupled,
+        ),
+    ];
+    for (on, d, deps) in list {
+        if on {
+            let variables = d.quantity.components() * cells;
+            b.declare(Declaration { depends_on: vec![deps.to_vec(); variables], ..d.per_cell(cells) })?;
+        }
+    }
+    Ok(())
 }

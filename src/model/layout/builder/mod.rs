@@ -54,6 +54,9 @@ struct Declaration {
     domain: Domain,
     start: Option<Start>,
     depends_on: Vec<Vec<u32>>,
+    /// Per cell of the scene's profile (`Some(K)`): `<name>[k]` or `<name>[k].x|y|z` for k = 1…K,
+    /// component `k·components + c` (start values and dependencies in that order).
+    cells: Option<usize>,
 }
 
 impl Declaration {
@@ -68,7 +71,14 @@ impl Declaration {
             domain: Domain::Finite,
             start: None,
             depends_on: Vec::new(),
+            cells: None,
         }
+    }
+
+    /// One variable per cell (or per component and cell) of a profile of `cells` cells.
+    fn per_cell(mut self, cells: usize) -> Self {
+        self.cells = Some(cells);
+        self
     }
 
     fn unit(mut self, unit: Unit) -> Self {
@@ -150,19 +160,33 @@ impl Builder<'_> {
 
     fn variables_of(&self, d: Declaration) -> Result<Vec<Variable>, SceneError> {
         let components = d.quantity.components();
-        let mut variables = Vec::with_capacity(components);
-        for c in 0..components {
+        let cells = d.cells.unwrap_or(1);
+        let mut variables = Vec::with_capacity(components * cells);
+        for c in 0..components * cells {
+            let (cell, axis) = (c / components, c % components);
+            let stem = match d.cells {
+                Some(_) => format!("{}[{}]", d.name, cell + 1),
+                None => d.name.clone(),
+            };
             let (name, description) = if components == 1 {
-                (d.name.clone(), d.description.clone())
+                (stem, d.description.replace("{k}", &(cell + 1).to_string()))
             } else {
-                (format!("{}.{}", d.name, AXES[c]), d.description.replace("{c}", AXES[c]))
+                (
+                    format!("{stem}.{}", AXES[axis]),
+                    d.description.replace("{c}", AXES[axis]).replace("{k}", &(cell + 1).to_string()),
+                )
             };
             let start = match &d.start {
                 None => None,
                 Some(Start { values, span, key }) => {
                     let value = values[c];
                     if let Some(reason) = d.domain.violation(value) {
-                        let shown = if components == 1 { key.to_string() } else { format!("{key}[{c}]") };
+                        let shown = match (components, d.cells) {
+                            (1, None) => key.to_string(),
+                            (_, None) => format!("{key}[{c}]"),
+                            (1, Some(_)) => format!("{key}[{}]", cell + 1),
+                            (_, Some(_)) => format!("{key}[{}][{axis}]", cell + 1),
+                        };
                         // The range too, as the FMU says it when a master sets the value.
                         let range = match d.domain {
                             Domain::Range { min, max } => format!(" [{}, {}]", Decimal(min), Decimal(max)),
@@ -214,59 +238,22 @@ impl Builder<'_> {
         quantities.iter().flat_map(|&q| self.vrs(q)).collect()
     }
 
-    /// The value references of every component of `quantity` (empty when absent).
+    /// The value references of every component (of every cell) of `quantity` (empty when absent).
     fn vrs(&self, quantity: Quantity) -> Vec<u32> {
-        self.vr(quantity).map_or_else(Vec::new, |first| (first..first + quantity.components() as u32).collect())
+        let Some(first) = self.vr(quantity) else { return Vec::new() };
+        let holds = |vr: &u32| self.variables.get(*vr as usize).is_some_and(|v| v.quantity == quantity);
+        (first..).take_while(holds).collect()
     }
 }
 
 impl Layout {
     /// The layout of `scene`, or the first start value outside its variable's domain.
     pub fn build(scene: &Scene) -> Result<Layout, SceneError> {
-        use Causality::{Input, Output, Parameter};
+        use Causality::{Output, Parameter};
         let mut b = Builder { scene, variables: Vec::new(), parcels: Vec::new(), offsets: [None; Quantity::ALL.len()] };
         let effects = &scene.effects;
 
-        let at_rest = scene.fluid.velocity.value == [0.0; 3];
-        b.declare(
-            Declaration::new(
-                Quantity::FluidVelocity,
-                "fluid.velocity",
-                Input,
-                if at_rest {
-                    "Fluid velocity, {c} component (uniform around the particle; at rest by default)"
-                } else {
-                    "Fluid velocity, {c} component (uniform around the particle)"
-                },
-            )
-            .unit(Unit::MetrePerSecond)
-            .start3(&scene.fluid.velocity, "fluid.velocity"),
-        )?;
-        b.declare(
-            Declaration::new(Quantity::FluidDensity, "fluid.density", Input, "Fluid density rho_f (> 0)")
-                .unit(Unit::KilogramPerCubicMetre)
-                .domain(Domain::Positive)
-                .start(&scene.fluid.density, "fluid.density"),
-        )?;
-        b.declare(
-            Declaration::new(Quantity::FluidViscosity, "fluid.viscosity", Input, "Fluid dynamic viscosity mu_f (> 0)")
-                .unit(Unit::PascalSecond)
-                .domain(Domain::Positive)
-                .start(&scene.fluid.viscosity, "fluid.viscosity"),
-        )?;
-        if effects.needs_fluid_acceleration() {
-            b.declare(
-                Declaration::new(
-                    Quantity::FluidAcceleration,
-                    "fluid.acceleration",
-                    Input,
-                    "Fluid acceleration Du_f/Dt, {c} component, for the pressure-gradient and added-mass forces \
-                     (the fluid velocity's input derivative wins where a master gives one)",
-                )
-                .unit(Unit::MetrePerSecondSquared)
-                .fixed_start(vec![0.0; 3]),
-            )?;
-        }
+        declare_fluid(&mut b, scene)?;
         match &scene.cloud {
             None => declare_particle(&mut b, scene)?,
             Some(cloud) => {
@@ -410,11 +397,95 @@ impl Layout {
             drag: effects.drag,
             effects: declared_effects,
             cloud: scene.cloud.clone(),
+            profile: scene.fluid.profile.clone(),
             variables: b.variables,
             blocks,
             offsets: b.offsets,
         })
     }
+}
+
+/// The fluid inputs: of a uniform fluid (`fluid.velocity.x`, …), or of each cell of the scene's
+/// profile (`fluid.velocity[k].x`, … for k = 1…K), their start values the profile's.
+fn declare_fluid(b: &mut Builder, scene: &Scene) -> Result<(), SceneError> {
+    use Causality::Input;
+    let fluid = &scene.fluid;
+    // Where each variable is, in its description; how many there are; and each start value
+    // with the key it is written under.
+    let (place, cells) = match &fluid.profile {
+        None => (String::new(), None),
+        Some(p) => (format!(" in cell {{k}} of {} along {}", p.cells, ["x", "y", "z"][p.axis]), Some(p)),
+    };
+    let start = |uniform: &Located<Vec<f64>>, listed: Option<&Located<Vec<f64>>>, name: &str| match listed {
+        // A list in [fluid.profile] (its span differs from the [fluid] value's), or the one value
+        // [fluid] gives every cell.
+        Some(list) if list.span.is_some() && list.span != uniform.span => {
+            (list.clone(), format!("fluid.profile.{name}"))
+        }
+        Some(list) => (Located { value: list.value.clone(), span: uniform.span.clone() }, format!("fluid.{name}")),
+        None => (uniform.clone(), format!("fluid.{name}")),
+    };
+    let scalar = |v: &Located<f64>| Located { value: vec![v.value], span: v.span.clone() };
+    let velocity = cells.map(|p| Located {
+        value: p.velocity.value.iter().flatten().copied().collect(),
+        span: p.velocity.span.clone(),
+    });
+    let uniform_velocity = Located { value: fluid.velocity.value.to_vec(), span: fluid.velocity.span.clone() };
+    let (velocity, velocity_key) = start(&uniform_velocity, velocity.as_ref(), "velocity");
+    let (density, density_key) = start(&scalar(&fluid.density), cells.map(|p| &p.density), "density");
+    let (viscosity, viscosity_key) = start(&scalar(&fluid.viscosity), cells.map(|p| &p.viscosity), "viscosity");
+    let per_cell = |d: Declaration| match cells {
+        Some(p) => d.per_cell(p.cells),
+        None => d,
+    };
+    let around = match (cells, fluid.velocity.value == [0.0; 3]) {
+        (Some(_), _) => "",
+        (None, true) => " (uniform around the particle; at rest by default)",
+        (None, false) => " (uniform around the particle)",
+    };
+    b.declare(per_cell(
+        Declaration::new(
+            Quantity::FluidVelocity,
+            "fluid.velocity",
+            Input,
+            format!("Fluid velocity{place}, {{c}} component{around}"),
+        )
+        .unit(Unit::MetrePerSecond)
+        .start_values(&velocity, &velocity_key),
+    ))?;
+    b.declare(per_cell(
+        Declaration::new(Quantity::FluidDensity, "fluid.density", Input, format!("Fluid density rho_f{place} (> 0)"))
+            .unit(Unit::KilogramPerCubicMetre)
+            .domain(Domain::Positive)
+            .start_values(&density, &density_key),
+    ))?;
+    b.declare(per_cell(
+        Declaration::new(
+            Quantity::FluidViscosity,
+            "fluid.viscosity",
+            Input,
+            format!("Fluid dynamic viscosity mu_f{place} (> 0)"),
+        )
+        .unit(Unit::PascalSecond)
+        .domain(Domain::Positive)
+        .start_values(&viscosity, &viscosity_key),
+    ))?;
+    if scene.effects.needs_fluid_acceleration() {
+        b.declare(per_cell(
+            Declaration::new(
+                Quantity::FluidAcceleration,
+                "fluid.acceleration",
+                Input,
+                format!(
+                    "Fluid acceleration Du_f/Dt{place}, {{c}} component, for the pressure-gradient and added-mass \
+                     forces (the fluid velocity's input derivative wins where a master gives one)"
+                ),
+            )
+            .unit(Unit::MetrePerSecondSquared)
+            .fixed_start(vec![0.0; 3 * cells.map_or(1, |p| p.cells)]),
+        ))?;
+    }
+    Ok(())
 }
 
 /// The one particle's parameters.
@@ -519,5 +590,9 @@ fn describe(scene: &Scene) -> String {
         }
         Some(cloud) => format!("A cloud of {} solid-sphere parcels", cloud.count),
     };
-    format!("{body} in a uniform fluid ({}); scene {}", acting.join(", "), scene.name)
+    let fluid = match &scene.fluid.profile {
+        None => "a uniform fluid".to_string(),
+        Some(p) => format!("a fluid of {} cells along {}", p.cells, ["x", "y", "z"][p.axis]),
+    };
+    format!("{body} in {fluid} ({}); scene {}", acting.join(", "), scene.name)
 }

@@ -1,0 +1,330 @@
+//! `[fluid.profile]`: a gas that varies along one axis of the domain, as a plant's 1-D pipe model
+//! of K finite volumes has it. The domain is cut along `axis` into `cells` equal cells; each cell
+//! has its own fluid inputs (`fluid.velocity[k].x`, `fluid.density[k]`, …) and its own outputs
+//! (`cloud.force_on_fluid[k].x`, `cloud.holdup[k]`, …).
+//!
+//! A parcel sees the values of the cell it is in (`interpolation = "cell"`, what a finite-volume
+//! model means by them): the fluid it sees jumps where it crosses a face between two cells, and
+//! the cloud's step locates that crossing on the parcel's own integration and goes on from there
+//! in the next cell (`model/cloud/cells.rs`). Beyond the end cells' outer faces (outside the
+//! domain) a parcel sees the end cell's fluid.
+
+use toml::Spanned;
+
+use super::error::Source;
+use super::{CloudDomain, Located, SceneError};
+
+/// The most cells a profile may have.
+pub const MAX_CELLS: usize = 1000;
+
+/// How a parcel's fluid follows from the cells' values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// The values of the cell the parcel is in.
+    Cell,
+}
+
+impl Interpolation {
+    /// The name the scene file uses.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Interpolation::Cell => "cell",
+        }
+    }
+}
+
+/// A checked `[fluid.profile]`: the cells, and each cell's start values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Profile {
+    /// The axis the cells follow (0, 1, 2 for x, y, z).
+    pub axis: usize,
+    /// The number of cells, K.
+    pub cells: usize,
+    /// The domain's extent along the axis \[m\]: cell k (from 0) spans
+    /// `min + k·(max − min)/K` to `min + (k + 1)·(max − min)/K`.
+    pub min: f64,
+    /// See `min`.
+    pub max: f64,
+    /// How a parcel sees the cells' values.
+    pub interpolation: Interpolation,
+    /// Start values of `fluid.velocity[k]` \[m/s\], one per cell.
+    pub velocity: Located<Vec<[f64; 3]>>,
+    /// Start values of `fluid.density[k]` \[kg/m³\], one per cell.
+    pub density: Located<Vec<f64>>,
+    /// Start values of `fluid.viscosity[k]` \[Pa·s\], one per cell.
+    pub viscosity: Located<Vec<f64>>,
+}
+
+impl Profile {
+    /// The cell (from 0) that holds `coordinate` along the axis: the end cells extend beyond
+    /// the domain. A point on a face belongs to the cell above it.
+    pub fn cell_of(&self, coordinate: f64) -> usize {
+        let u = (coordinate - self.min) / (self.max - self.min) * self.cells as f64;
+        let mut k = if u.is_nan() || u < 0.0 { 0 } else { (u as usize).min(self.cells - 1) };
+        // The division may round across a face: the faces are those of `bounds`.
+        if coordinate < self.bounds(k).0 {
+            k -= 1;
+        } else if coordinate >= self.bounds(k).1 {
+            k += 1;
+        }
+        k
+    }
+
+    /// The faces of cell `k` along the axis \[m\]: the end cells' outer faces are at infinity.
+    pub fn bounds(&self, k: usize) -> (f64, f64) {
+        let face = |j: usize| self.min + (self.max - self.min) * j as f64 / self.cells as f64;
+        let lo = if k == 0 { f64::NEG_INFINITY } else { face(k) };
+        let hi = if k + 1 == self.cells { f64::INFINITY } else { face(k + 1) };
+        (lo, hi)
+    }
+}
+
+/// `[fluid.profile]` as written.
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfileSection {
+    /// `x`, `y` or `z`.
+    pub axis: Spanned<String>,
+    /// K, 1 to [`MAX_CELLS`].
+    pub cells: Spanned<i64>,
+    /// `cell` (the default).
+    pub interpolation: Option<Spanned<String>>,
+    /// One start velocity per cell \[m/s\] (instead of `[fluid] velocity`).
+    pub velocity: Option<Spanned<Vec<[f64; 3]>>>,
+    /// One start density per cell \[kg/m³\] (instead of `[fluid] density`).
+    pub density: Option<Spanned<Vec<f64>>>,
+    /// One start viscosity per cell \[Pa·s\] (instead of `[fluid] viscosity`).
+    pub viscosity: Option<Spanned<Vec<f64>>>,
+}
+
+/// The one value `[fluid]` gives for every cell, or the list `[fluid.profile]` gives (never
+/// both), as a list of `cells` values.
+fn per_cell<T: Clone>(
+    source: &Source,
+    name: &str,
+    one: &Located<T>,
+    list: Option<Spanned<Vec<T>>>,
+    cells: usize,
+) -> Result<Located<Vec<T>>, SceneError> {
+    let key = format!("fluid.profile.{name}");
+    match list {
+        None => Ok(Located { value: vec![one.value.clone(); cells], span: one.span.clone() }),
+        Some(_) if one.span.is_some() => Err(source.error(
+            one.span.clone(),
+            &format!("fluid.{name}"),
+            format!("fluid.{name} gives every cell one value and {key} one per cell: give one of the two"),
+        )),
+        Some(list) if list.get_ref().len() != cells => Err(source.error(
+            Some(list.span()),
+            &key,
+            format!("{key} lists {} values: the profile has {cells} cells (one value per cell)", list.get_ref().len()),
+        )),
+        Some(list) => {
+            let span = Some(list.span());
+            Ok(Located { value: list.into_inner(), span })
+        }
+    }
+}
+
+/// The start values `[fluid]` gives (one for every cell where the profile lists none).
+pub(super) struct Uniform<'a> {
+    /// `fluid.velocity`.
+    pub velocity: &'a Located<[f64; 3]>,
+    /// `fluid.density`.
+    pub density: &'a Located<f64>,
+    /// `fluid.viscosity`.
+    pub viscosity: &'a Located<f64>,
+}
+
+/// Reads `[fluid.profile]` of a scene whose cloud has `domain` (`None`: no cloud, or a cloud
+/// without a domain, which a profile cannot divide).
+pub(super) fn parse(
+    source: &Source,
+    raw: Spanned<ProfileSection>,
+    domain: Option<&CloudDomain>,
+    uniform: Uniform,
+) -> Result<Profile, SceneError> {
+    let span = raw.span();
+    let raw = raw.into_inner();
+    let Some(domain) = domain else {
+        return Err(source.error(
+            Some(span),
+            "fluid.profile",
+            "a profile divides the cloud's domain into cells: it needs a [cloud] with a [cloud.domain]",
+        ));
+    };
+    let axis = match raw.axis.get_ref().as_str() {
+        "x" => 0,
+        "y" => 1,
+        "z" => 2,
+        other => {
+            return Err(source.error(
+                Some(raw.axis.span()),
+                "fluid.profile.axis",
+                format!("unknown axis \"{other}\" (one of: x, y, z)"),
+            ));
+        }
+    };
+    let (min, max) = (domain.min[axis], domain.max[axis]);
+    if !(min.is_finite() && max.is_finite() && min < max) {
+        return Err(source.error(
+            Some(raw.axis.span()),
+            "fluid.profile.axis",
+            format!("the domain has no extent along {} to divide into cells", raw.axis.get_ref()),
+        ));
+    }
+    let cells = *raw.cells.get_ref();
+    if !(1..=MAX_CELLS as i64).contains(&cells) {
+        return Err(source.error(
+            Some(raw.cells.span()),
+            "fluid.profile.cells",
+            format!("fluid.profile.cells = {cells} is out of range [1, {MAX_CELLS}]"),
+        ));
+    }
+    let cells = cells as usize;
+    let interpolation = match raw.interpolation {
+        None => Interpolation::Cell,
+        Some(i) if i.get_ref() == "cell" => Interpolation::Cell,
+        Some(i) if i.get_ref() == "linear" => {
+            return Err(source.error(
+                Some(i.span()),
+                "fluid.profile.interpolation",
+                "\"linear\" is not available yet: a parcel sees its cell's values (\"cell\")",
+            ));
+        }
+        Some(i) => {
+            return Err(source.error(
+                Some(i.span()),
+                "fluid.profile.interpolation",
+                format!("unknown interpolation \"{}\" (one of: cell)", i.get_ref()),
+            ));
+        }
+    };
+    Ok(Profile {
+        axis,
+        cells,
+        min,
+        max,
+        interpolation,
+        velocity: per_cell(source, "velocity", uniform.velocity, raw.velocity, cells)?,
+        density: per_cell(source, "density", uniform.density, raw.density, cells)?,
+        viscosity: per_cell(source, "viscosity", uniform.viscosity, raw.viscosity, cells)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Scene;
+
+    /// A riser scene with `fluid` in its `[fluid]` table and `profile` as `[fluid.profile]`
+    /// (line 9 on), with or without the cloud's domain.
+    fn riser(fluid: &str, profile: &str, domain: bool) -> String {
+        let domain = if domain { "[cloud.domain]\nmin = [-0.05, -0.05, 0.0]\nmax = [0.05, 0.05, 2.0]\n" } else { "" };
+        format!(
+            "[model]\nname = \"R\"\n[cloud]\ncount = 2\nradius = 5e-5\ninitial_position = [0.0, 0.0, 1.0]\n{domain}\
+             [fluid]\n{fluid}[fluid.profile]\n{profile}"
+        )
+    }
+
+    /// `text` is refused at `line` for `key`, saying `what`.
+    fn refused(text: &str, line: usize, key: &str, what: &str) {
+        let e = Scene::parse("riser.toml", text).expect_err("the scene must be refused");
+        assert_eq!((e.line, e.key.as_str()), (Some(line), key), "{e}");
+        assert!(e.message.contains(what), "{e}");
+    }
+
+    #[test]
+    fn a_profile_takes_one_value_for_every_cell_or_a_list_of_one_per_cell() {
+        let text = riser("density = 1.1\n", "axis = \"z\"\ncells = 4\nviscosity = [1, 2, 3, 4]\n", true);
+        let p = Scene::parse("riser.toml", &text).unwrap().fluid.profile.expect("the scene has a profile");
+        assert_eq!((p.axis, p.cells, p.min, p.max, p.interpolation), (2, 4, 0.0, 2.0, Interpolation::Cell));
+        assert_eq!(p.density.value, vec![1.1; 4]);
+        assert_eq!(p.viscosity.value, vec![1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(p.velocity.value, vec![[0.0; 3]; 4], "at rest, as the uniform fluid's default");
+    }
+
+    #[test]
+    fn bad_profiles_are_refused_with_the_line_and_the_key() {
+        let z = "axis = \"z\"\n";
+        refused(&riser("", &format!("{z}cells = 0\n"), true), 13, "fluid.profile.cells", "out of range [1, 1000]");
+        refused(&riser("", &format!("{z}cells = 1001\n"), true), 13, "fluid.profile.cells", "[1, 1000]");
+        refused(&riser("", "axis = \"w\"\ncells = 2\n", true), 12, "fluid.profile.axis", "one of: x, y, z");
+        refused(
+            &riser("", &format!("{z}cells = 2\n"), false),
+            8,
+            "fluid.profile",
+            "needs a [cloud] with a [cloud.domain]",
+        );
+        refused(
+            &riser("", &format!("{z}cells = 3\ndensity = [1.0, 1.2]\n"), true),
+            14,
+            "fluid.profile.density",
+            "lists 2 values: the profile has 3 cells",
+        );
+        refused(
+            &riser("", &format!("{z}cells = 2\nvelocity = [[0.0, 0.0, 1.0]]\n"), true),
+            14,
+            "fluid.profile.velocity",
+            "lists 1 values",
+        );
+        refused(
+            &riser("density = 1.2\n", &format!("{z}cells = 2\ndensity = [1.0, 1.2]\n"), true),
+            11,
+            "fluid.density",
+            "give one of the two",
+        );
+        refused(
+            &riser("", &format!("{z}cells = 2\ninterpolation = \"linear\"\n"), true),
+            14,
+            "fluid.profile.interpolation",
+            "not available yet",
+        );
+        refused(
+            &riser("", &format!("{z}cells = 2\nspacing = 1\n"), true),
+            14,
+            "fluid.profile.spacing",
+            "unknown field",
+        );
+        // A domain with no extent along the axis is the domain's error already.
+        let flat =
+            riser("", &format!("{z}cells = 2\n"), true).replace("max = [0.05, 0.05, 2.0]", "max = [0.05, 0.05, 0.0]");
+        refused(&flat, 7, "cloud.domain", "min < max");
+    }
+
+    fn profile(cells: usize) -> Profile {
+        Profile {
+            axis: 2,
+            cells,
+            min: 0.0,
+            max: 2.0,
+            interpolation: Interpolation::Cell,
+            velocity: Located { value: vec![[0.0; 3]; cells], span: None },
+            density: Located { value: vec![1.2; cells], span: None },
+            viscosity: Located { value: vec![1.8e-5; cells], span: None },
+        }
+    }
+
+    #[test]
+    fn a_point_belongs_to_the_cell_whose_bounds_hold_it_and_the_end_cells_reach_beyond() {
+        let p = profile(4);
+        for (z, k) in [(-5.0, 0), (0.0, 0), (0.49, 0), (0.5, 1), (1.2, 2), (1.99, 3), (2.0, 3), (9.0, 3)] {
+            assert_eq!(p.cell_of(z), k, "z = {z}");
+            let (lo, hi) = p.bounds(k);
+            assert!(lo <= z && z < hi || (z == 2.0 && k == 3), "z = {z} in cell {k}: ({lo}, {hi})");
+        }
+        assert_eq!(p.bounds(0), (f64::NEG_INFINITY, 0.5));
+        assert_eq!(p.bounds(3), (1.5, f64::INFINITY));
+        assert_eq!(profile(1).bounds(0), (f64::NEG_INFINITY, f64::INFINITY));
+        // The faces the bounds name are the ones cell_of switches at, for every K.
+        for cells in [3, 7, 64, 1000] {
+            let p = profile(cells);
+            for k in 1..cells {
+                let face = p.bounds(k).0;
+                assert_eq!(p.bounds(k - 1).1, face);
+                assert_eq!(p.cell_of(face), k, "K = {cells}, face {k}");
+                assert_eq!(p.cell_of(face - 1e-12), k - 1, "K = {cells}, below face {k}");
+            }
+        }
+    }
+}

@@ -1,0 +1,355 @@
+//! A gas given per cell along the domain (`[fluid.profile]`): parcels crossing faces against
+//! closed forms, one cell against the uniform fluid, the per-cell outputs against their totals,
+//! and the per-cell inputs as a master sets them.
+
+mod direct;
+use direct::{METHODS, get, get_integer, instance, run, set, vector, vr};
+use particle_drag_fmu::model::{Instance, Status};
+
+/// One parcel under Stokes drag alone in a riser from z = 0 to 2 m cut into `cells` cells along
+/// z, the gas of each cell `velocities` (z components) \[m/s\], thrown up from `z0` at `v0`.
+fn stokes_riser(cells: usize, velocities: &str, z0: f64, v0: f64, method: &str) -> String {
+    format!(
+        "[model]\nname = \"Crossing\"\n[effects.drag]\nlaw = \"stokes\"\n\
+         [cloud]\ncount = 1\nradius = 5e-5\ndensity = 2650.0\n\
+         initial_position = [0.0, 0.0, {z0:?}]\ninitial_velocity = [0.0, 0.0, {v0:?}]\n\
+         [cloud.domain]\nmin = [-0.05, -0.05, 0.0]\nmax = [0.05, 0.05, 2.0]\n\
+         [fluid.profile]\naxis = \"z\"\ncells = {cells}\nvelocity = {velocities}\n\
+         [solver]\nmethod = \"{method}\"\ntolerance = 1e-12\nstep = 1e-3\n"
+    )
+}
+
+/// z and w of a Stokes particle of relaxation time `tau` after `t` in gas moving at `u`, from
+/// z0 and v0.
+fn stokes(z0: f64, v0: f64, u: f64, tau: f64, t: f64) -> (f64, f64) {
+    let decay = (-t / tau).exp();
+    (z0 + u * t + (v0 - u) * tau * (1.0 - decay), u + (v0 - u) * decay)
+}
+
+#[test]
+fn a_parcel_crossing_into_a_faster_gas_follows_the_closed_form_on_both_sides_of_the_face() {
+    // Still gas below z = 1 m, 0.5 m/s up above: thrown up at 2 m/s from 0.9 m, the grain slows
+    // in the still gas, crosses the face after about 77 ms and is then carried up.
+    let (r, rho_p, mu): (f64, f64, f64) = (5e-5, 2650.0, 1.8e-5);
+    let tau = 2.0 * rho_p * r * r / (9.0 * mu);
+    let (z0, v0, u): (f64, f64, f64) = (0.9, 2.0, 0.5);
+    let t1 = -tau * (1.0 - 0.1 / (v0 * tau)).ln();
+    let (_, v1) = stokes(z0, v0, 0.0, tau, t1);
+    let exact = |t: f64| if t <= t1 { stokes(z0, v0, 0.0, tau, t) } else { stokes(1.0, v1, u, tau, t - t1) };
+    // Exponential Euler is exact for Stokes drag in a constant gas: what is left is the crossing.
+    for (method, tolerance) in [
+        ("exponential_rosenbrock", 1e-9),
+        ("dopri5", 1e-9),
+        ("exponential_rosenbrock_43", 1e-9),
+        ("exponential_euler", 1e-11),
+    ] {
+        let mut i = instance(&stokes_riser(2, "[[0.0, 0.0, 0.0], [0.0, 0.0, 0.5]]", z0, v0, method));
+        for step in 1..=15 {
+            run(&mut i, 1, 0.02);
+            let t = 0.02 * step as f64;
+            let (z, w) = exact(t);
+            let got = (get(&mut i, "particle[1].position.z"), get(&mut i, "particle[1].velocity.z"));
+            assert!((got.0 - z).abs() <= tolerance * z.abs(), "{method}, t = {t}: z = {} against {z}", got.0);
+            assert!((got.1 - w).abs() <= tolerance * v0, "{method}, t = {t}: w = {} against {w}", got.1);
+            assert_eq!(get_integer(&mut i, "cloud.count[1]") + get_integer(&mut i, "cloud.count[2]"), 1);
+            assert_eq!(get_integer(&mut i, "cloud.count[2]"), i32::from(t > t1), "{method}, t = {t}");
+        }
+    }
+}
+
+#[test]
+fn a_parcel_thrown_down_through_three_cells_crosses_each_face_where_its_path_reaches_it() {
+    // Down through the gas of three cells (faces at 2/3 and 4/3 m), each moving differently:
+    // the closed form leg by leg, each crossing found by bisection on it.
+    let (r, rho_p, mu): (f64, f64, f64) = (5e-5, 2650.0, 1.8e-5);
+    let tau = 2.0 * rho_p * r * r / (9.0 * mu);
+    let gas = [-0.5, -1.5, -2.0];
+    let faces = [2.0 / 3.0, 4.0 / 3.0];
+    let (mut z, mut w, mut t) = (1.9, -4.0, 0.0);
+    let mut legs = vec![];
+    for (k, face) in [(2, faces[1]), (1, faces[0])] {
+        let reach = |s: f64| stokes(z, w, gas[k], tau, s).0 - face;
+        let (mut lo, mut hi) = (0.0, 1.0);
+        assert!(reach(hi) < 0.0, "the test's grain must reach the face");
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if reach(mid) > 0.0 { lo = mid } else { hi = mid }
+        }
+        legs.push((t, z, w, gas[k]));
+        (z, w) = (face, stokes(z, w, gas[k], tau, lo).1);
+        t += lo;
+    }
+    legs.push((t, z, w, gas[0]));
+    let exact = |s: f64| {
+        let &(t0, z0, w0, u) = legs.iter().rev().find(|leg| leg.0 <= s).unwrap();
+        stokes(z0, w0, u, tau, s - t0)
+    };
+    let velocities = format!("[[0.0, 0.0, {:?}], [0.0, 0.0, {:?}], [0.0, 0.0, {:?}]]", gas[0], gas[1], gas[2]);
+    let mut i = instance(&stokes_riser(3, &velocities, 1.9, -4.0, "exponential_euler"));
+    for step in 1..=40 {
+        run(&mut i, 1, 0.02);
+        let s = 0.02 * step as f64;
+        let (z, w) = exact(s);
+        let got = (get(&mut i, "particle[1].position.z"), get(&mut i, "particle[1].velocity.z"));
+        assert!((got.0 - z).abs() <= 1e-11, "t = {s}: z = {} against {z}", got.0);
+        assert!((got.1 - w).abs() <= 1e-10, "t = {s}: w = {} against {w}", got.1);
+    }
+    assert!(legs[2].0 < 0.7, "the grain reached the lowest cell within the run");
+}
+
+/// A cloud of 60 parcels in a riser with gravity and buoyancy, `fluid` its `[fluid]` table and
+/// the `[fluid.profile]` after it (none: a uniform fluid).
+fn cloud_riser(fluid: &str) -> String {
+    format!(
+        "[model]\nname = \"Cells\"\n[fluid]\nviscosity = 1.8e-5\n{fluid}\
+         [cloud]\ncount = 60\nparcel_size = 1e3\nseed = 7\n\
+         radius = {{ lognormal = {{ median = 40e-6, geometric_std = 1.5 }} }}\ndensity = 2650.0\n\
+         initial_position = {{ box = {{ min = [-0.05, -0.05, 0.2], max = [0.05, 0.05, 1.8] }} }}\n\
+         initial_velocity = [0.0, 0.0, 0.5]\n\
+         [cloud.domain]\nmin = [-0.05, -0.05, 0.0]\nmax = [0.05, 0.05, 2.0]\nfaces = [\"top\", \"bottom\"]\n\
+         [effects.gravity]\n[effects.buoyancy]\n"
+    )
+}
+
+#[test]
+fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
+    let mut uniform = instance(&cloud_riser("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n"));
+    let mut one =
+        instance(&cloud_riser("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n"));
+    for step in 0..40 {
+        run(&mut uniform, 1, 0.02);
+        run(&mut one, 1, 0.02);
+        for stem in ["cloud.mean_position", "cloud.mean_velocity", "cloud.force_on_fluid", "particle[17].position"] {
+            assert_eq!(
+                vector(&mut uniform, stem).map(f64::to_bits),
+                vector(&mut one, stem).map(f64::to_bits),
+                "{stem}"
+            );
+        }
+        for name in ["cloud.mass", "cloud.force_coefficient", "cloud.escaped_mass", "cloud.max_reynolds"] {
+            assert_eq!(get(&mut uniform, name).to_bits(), get(&mut one, name).to_bits(), "step {step}: {name}");
+        }
+        assert_eq!(get(&mut one, "cloud.holdup[1]"), get(&mut one, "cloud.mass"));
+        assert_eq!(get_integer(&mut one, "cloud.count[1]"), get_integer(&mut uniform, "cloud.count"));
+    }
+}
+
+/// The profile of `cloud_riser` in eight cells, the gas faster up the riser.
+const EIGHT_CELLS: &str = "[fluid.profile]\naxis = \"z\"\ncells = 8\n\
+    velocity = [[0.0, 0.0, 0.1], [0.0, 0.0, 0.15], [0.01, 0.0, 0.2], [0.0, 0.0, 0.3], \
+                [0.0, 0.02, 0.35], [0.0, 0.0, 0.4], [0.0, 0.0, 0.5], [0.0, 0.0, 0.6]]\n\
+    density = [1.25, 1.24, 1.23, 1.22, 1.21, 1.20, 1.19, 1.18]\n";
+
+#[test]
+fn each_cell_sums_the_parcels_it_holds_and_the_cells_add_up_to_the_cloud() {
+    let mut i = instance(&cloud_riser(EIGHT_CELLS));
+    let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale;
+    for step in 0..30 {
+        run(&mut i, 1, 0.02);
+        // Which cell each parcel still in the domain is in, from its position (those that left,
+        // through the top, the bottom or a side the gas drifts them to, keep the position where
+        // they left, outside it).
+        let mut held = [0; 8];
+        for p in 1..=60 {
+            let [x, y, z] = vector(&mut i, &format!("particle[{p}].position"));
+            if (-0.05..=0.05).contains(&x) && (-0.05..=0.05).contains(&y) && (0.0..=2.0).contains(&z) {
+                held[((z / 0.25) as usize).min(7)] += 1;
+            }
+        }
+        assert_eq!(held.iter().sum::<i32>(), get_integer(&mut i, "cloud.count"), "step {step}");
+        let cells: Vec<i32> = (1..=8).map(|k| get_integer(&mut i, &format!("cloud.count[{k}]"))).collect();
+        assert_eq!(cells, held.to_vec(), "step {step}");
+        let mass = get(&mut i, "cloud.mass");
+        let holdup: f64 = (1..=8).map(|k| get(&mut i, &format!("cloud.holdup[{k}]"))).sum();
+        assert!(close(holdup, mass, mass), "step {step}: {holdup} against {mass}");
+        let coefficient = get(&mut i, "cloud.force_coefficient");
+        let by_cell: f64 = (1..=8).map(|k| get(&mut i, &format!("cloud.force_coefficient[{k}]"))).sum();
+        assert!(close(by_cell, coefficient, coefficient), "step {step}");
+        let force = vector(&mut i, "cloud.force_on_fluid");
+        let mut sum = [0.0; 3];
+        let mut scale = 0.0;
+        for k in 1..=8 {
+            let f = vector(&mut i, &format!("cloud.force_on_fluid[{k}]"));
+            for c in 0..3 {
+                sum[c] += f[c];
+                scale += f[c].abs();
+            }
+        }
+        for c in 0..3 {
+            assert!(close(sum[c], force[c], scale), "step {step}, {c}: {sum:?} against {force:?}");
+        }
+    }
+    // The gas drags the cloud up in every cell it holds parcels in: the force on the gas points
+    // down there.
+    for k in 1..=8 {
+        if get_integer(&mut i, &format!("cloud.count[{k}]")) > 0 {
+            assert!(get(&mut i, &format!("cloud.force_on_fluid[{k}].z")) != 0.0, "cell {k}");
+        }
+    }
+}
+
+#[test]
+fn a_master_sets_each_cells_fluid_and_a_bad_value_changes_nothing() {
+    let mut i = instance(&cloud_riser(EIGHT_CELLS));
+    assert_eq!(get(&mut i, "fluid.density[3]"), 1.23);
+    assert_eq!(vector(&mut i, "fluid.velocity[5]"), [0.0, 0.02, 0.35]);
+    let (d2, d3) = (vr(&i, "fluid.density[2]"), vr(&i, "fluid.density[3]"));
+    let refused = i.set_real(&[d2, d3], &[1.0, 0.0]).expect_err("a density of 0 is refused");
+    assert!(refused.message.contains("fluid.density[3] = 0"), "{}", refused.message);
+    assert_eq!(get(&mut i, "fluid.density[2]"), 1.24, "nothing changed");
+    // A derivative of one cell's velocity moves that cell's gas only over a step.
+    let w6 = vr(&i, "fluid.velocity[6].z");
+    assert_eq!(i.set_real_input_derivatives(&[w6], &[1], &[2.0]).unwrap(), Status::Ok);
+    run(&mut i, 1, 0.05);
+    assert!((get(&mut i, "fluid.velocity[6].z") - (0.4 + 2.0 * 0.05)).abs() < 1e-15);
+    assert_eq!(get(&mut i, "fluid.velocity[7].z"), 0.5);
+}
+
+#[test]
+fn an_fmu_state_of_a_profile_scene_replays_the_same_bits() {
+    let mut i = instance(&cloud_riser(EIGHT_CELLS));
+    run(&mut i, 5, 0.02);
+    let w3 = vr(&i, "fluid.velocity[3].z");
+    i.set_real_input_derivatives(&[w3], &[1], &[-1.5]).unwrap();
+    let state = i.get_fmu_state(None).unwrap();
+    let bytes = i.serialize_fmu_state(state).unwrap().to_vec();
+    run(&mut i, 10, 0.02);
+    let want = (vector(&mut i, "cloud.force_on_fluid[3]"), get(&mut i, "cloud.holdup[4]"));
+    let mut again: Instance = direct::instance(&cloud_riser(EIGHT_CELLS));
+    let restored = again.deserialize_fmu_state(&bytes, None).unwrap();
+    again.set_fmu_state(restored).unwrap();
+    run(&mut again, 10, 0.02);
+    assert_eq!((vector(&mut again, "cloud.force_on_fluid[3]"), get(&mut again, "cloud.holdup[4]")), want);
+}
+
+#[test]
+fn a_grain_held_at_a_face_stays_on_it_and_the_gas_carries_its_weight() {
+    // The gas below z = 1 m carries the grain up (1.5 m/s, above its terminal velocity of about
+    // 0.6 m/s), the still gas above lets it fall: the face holds it. It crosses back and forth
+    // ever faster until it has crossed back through the same face HELD_AFTER times in a row;
+    // then it stays on the face for the rest of the step, and the gas carries its weight.
+    let text = "[model]\nname = \"Held\"\n[cloud]\ncount = 1\nradius = 5e-5\ndensity = 2650.0\n\
+         initial_position = [0.0, 0.0, 0.5]\n[cloud.domain]\nmin = [-0.05, -0.05, 0.0]\nmax = [0.05, 0.05, 2.0]\n\
+         [fluid.profile]\naxis = \"z\"\ncells = 2\nvelocity = [[0.0, 0.0, 1.5], [0.0, 0.0, 0.0]]\n[effects.gravity]\n";
+    let mut i = instance(text);
+    let weight = 2650.0 * 4.0 / 3.0 * std::f64::consts::PI * 5e-5_f64.powi(3) * 9.80665;
+    // Past its arrival at the face (the first step it is held in also stops it there).
+    run(&mut i, 21, 0.05);
+    let mut steps = 0;
+    for _ in 0..40 {
+        run(&mut i, 1, 0.05);
+        assert_eq!(get(&mut i, "particle[1].position.z"), 1.0);
+        assert_eq!(get(&mut i, "particle[1].velocity.z"), 0.0);
+        steps = steps.max(get_integer(&mut i, "solver.steps"));
+        // Held, its momentum does not change: the gas carries its weight (the source on the gas
+        // is its weight, downwards).
+        let source: f64 = (1..=2).map(|k| get(&mut i, &format!("cloud.momentum_source[{k}].z"))).sum();
+        assert!((source + weight).abs() <= 1e-12 * weight, "{source} against its weight {weight}");
+    }
+    println!("held at the face: at most {steps} internal steps per communication step");
+}
+
+/// 40 parcels in a tall box cut into four cells along z, each cell's gas moving and accelerating
+/// differently (one density, so that each parcel's buoyancy is the same in every cell), with
+/// gravity, buoyancy, the pressure gradient and added mass; by `method`.
+fn exchanging(method: &str) -> String {
+    format!(
+        "[model]\nname = \"Exchange\"\n[fluid]\ndensity = 1.2\n[fluid.profile]\naxis = \"z\"\ncells = 4\n\
+         velocity = [[0.2, 0.0, 1.5], [0.0, 0.1, 0.6], [0.0, 0.0, 0.1], [-0.1, 0.0, 0.4]]\n\
+         [cloud]\ncount = 40\nparcel_size = 250.0\nseed = 11\n\
+         radius = {{ uniform = {{ min = 20e-6, max = 90e-6 }} }}\ndensity = 2650.0\n\
+         initial_position = {{ box = {{ min = [-0.01, -0.01, 0.3], max = [0.01, 0.01, 1.7] }} }}\n\
+         initial_velocity = [0.0, 0.0, -0.3]\n\
+         [cloud.domain]\nmin = [-5.0, -5.0, 0.0]\nmax = [5.0, 5.0, 2.0]\n\
+         [effects.gravity]\n[effects.buoyancy]\n[effects.pressure_gradient]\n[effects.added_mass]\n\
+         [solver]\nmethod = \"{method}\"\nstep = 2e-4\n"
+    )
+}
+
+#[test]
+fn the_momentum_source_is_what_the_parcels_gained_less_their_weight_and_buoyancy_with_every_method() {
+    let g = 9.80665 * (1.0 - 1.2 / 2650.0);
+    let (n, h) = (250.0, 0.01);
+    for method in METHODS {
+        let mut i = instance(&exchanging(method));
+        for (k, a) in [(1, 0.4), (2, -0.2), (3, 0.0), (4, 1.1)] {
+            set(&mut i, &format!("fluid.acceleration[{k}].z"), a);
+        }
+        let masses: Vec<f64> = (1..=40)
+            .map(|p| {
+                let (r, rho) =
+                    (get(&mut i, &format!("particle[{p}].radius")), get(&mut i, &format!("particle[{p}].density")));
+                n * rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3)
+            })
+            .collect();
+        let momentum = |i: &mut Instance| {
+            let mut total = [0.0; 3];
+            let mut scale = 0.0;
+            for (p, m) in masses.iter().enumerate() {
+                let v = vector(i, &format!("particle[{}].velocity", p + 1));
+                for c in 0..3 {
+                    total[c] += m * v[c];
+                    scale += (m * v[c]).abs();
+                }
+            }
+            (total, scale)
+        };
+        let weight: f64 = masses.iter().sum::<f64>() * g * h;
+        let mut worst = 0.0_f64;
+        let mut crossed = 0;
+        for step in 0..25 {
+            let cells_before: Vec<i32> = (1..=4).map(|k| get_integer(&mut i, &format!("cloud.count[{k}]"))).collect();
+            let (before, scale_before) = momentum(&mut i);
+            run(&mut i, 1, h);
+            let (after, scale_after) = momentum(&mut i);
+            let cells_after: Vec<i32> = (1..=4).map(|k| get_integer(&mut i, &format!("cloud.count[{k}]"))).collect();
+            crossed += i32::from(cells_before != cells_after);
+            let mut source = [0.0; 3];
+            for k in 1..=4 {
+                let s = vector(&mut i, &format!("cloud.momentum_source[{k}]"));
+                for c in 0..3 {
+                    source[c] += s[c] * h;
+                }
+            }
+            // What the parcels gained, less the impulse of gravity and buoyancy (along -z).
+            let gained = [after[0] - before[0], after[1] - before[1], after[2] - before[2] + weight];
+            let scale = scale_before + scale_after + weight;
+            for c in 0..3 {
+                let off = (source[c] + gained[c]).abs() / scale;
+                assert!(off <= 1e-12, "{method}, step {step}, {c}: source {source:?} against {gained:?}");
+                worst = worst.max(off);
+            }
+        }
+        assert_eq!(get_integer(&mut i, "cloud.escaped_count"), 0, "{method}: the test's parcels stay in the box");
+        assert!(crossed > 5, "{method}: parcels crossed faces in {crossed} steps");
+        println!("{method}: momentum source against the parcels' momentum within {worst:.1e} (relative)");
+    }
+}
+
+#[test]
+fn each_cells_coefficient_linearises_that_cells_force_and_no_other() {
+    // The parcels of cloud_riser fall through a gas moving up along z only (the slip is along z),
+    // so a change du of one cell's gas velocity along z changes that cell's force on the gas by
+    // -force_coefficient[k]*du and leaves the other cells' forces as they were.
+    let vertical =
+        EIGHT_CELLS.replace("[0.01, 0.0, 0.2]", "[0.0, 0.0, 0.2]").replace("[0.0, 0.02, 0.35]", "[0.0, 0.0, 0.35]");
+    let mut i = instance(&cloud_riser(&vertical));
+    run(&mut i, 10, 0.02);
+    let forces =
+        |i: &mut Instance| (1..=8).map(|k| get(i, &format!("cloud.force_on_fluid[{k}].z"))).collect::<Vec<_>>();
+    let before = forces(&mut i);
+    for k in [2, 5, 7] {
+        let name = format!("fluid.velocity[{k}].z");
+        let (u, du) = (get(&mut i, &name), 1e-7);
+        let coefficient = get(&mut i, &format!("cloud.force_coefficient[{k}]"));
+        assert!(coefficient > 0.0, "cell {k} holds parcels");
+        set(&mut i, &name, u + du);
+        let after = forces(&mut i);
+        let slope = (after[k - 1] - before[k - 1]) / du;
+        assert!((slope + coefficient).abs() <= 1e-5 * coefficient, "cell {k}: {slope} against -{coefficient}");
+        for j in (1..=8).filter(|&j| j != k) {
+            assert_eq!(after[j - 1], before[j - 1], "cell {j} felt cell {k}'s gas");
+        }
+        set(&mut i, &name, u);
+    }
+}
