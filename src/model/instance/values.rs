@@ -78,6 +78,15 @@ impl Instance {
         })
     }
 
+    /// The sums of `cloud` in `cache`, computed by the call's first read of any.
+    fn cached_sums<'c>(&self, cloud: &Cloud, cache: &'c mut Cache) -> (&'c Aggregates, &'c CellSums) {
+        if cache.cloud.is_none() || cache.cells.is_none() {
+            let (totals, cells) = self.all_sums(cloud);
+            (cache.cloud, cache.cells) = (Some(totals), Some(cells));
+        }
+        (cache.cloud.as_ref().expect("just computed"), cache.cells.as_ref().expect("just computed"))
+    }
+
     /// What parcel `i` of `cloud` puts on the fluid where it is, and its drag.
     fn coupling(&self, cloud: &Cloud, i: usize) -> Coupling {
         let m = cloud.motion_of(i);
@@ -154,11 +163,7 @@ impl Instance {
             | Computed::CloudMaxReynolds
             | Computed::CloudForceOnFluid
             | Computed::CloudForceCoefficient => {
-                if cache.cloud.is_none() {
-                    let (totals, cells) = self.all_sums(cloud);
-                    (cache.cloud, cache.cells) = (Some(totals), Some(cells));
-                }
-                let a = cache.cloud.expect("just computed");
+                let a = *self.cached_sums(cloud, cache).0;
                 match computed {
                     Computed::CloudMass => a.mass,
                     Computed::CloudMeanPosition => a.mean_position[c],
@@ -173,11 +178,7 @@ impl Instance {
             | Computed::CellHoldup
             | Computed::CellForceOnFluid
             | Computed::CellForceCoefficient => {
-                if cache.cells.is_none() {
-                    let (totals, cells) = self.all_sums(cloud);
-                    (cache.cloud, cache.cells) = (Some(totals), Some(cells));
-                }
-                let cells = cache.cells.as_ref().expect("just computed");
+                let cells = self.cached_sums(cloud, cache).1;
                 match computed {
                     Computed::CellCount => cells.count[c],
                     Computed::CellHoldup => cells.holdup[c],
