@@ -45,6 +45,9 @@ pub struct Profile {
     pub min: f64,
     /// See `min`.
     pub max: f64,
+    /// The cells' width, (max − min)/K \[m\], and its inverse: the faces are `min + j·width`,
+    /// and no cell lookup divides.
+    pub width: (f64, f64),
     /// How a parcel sees the cells' values.
     pub interpolation: Interpolation,
     /// Start values of `fluid.velocity[k]` \[m/s\], one per cell.
@@ -59,22 +62,26 @@ impl Profile {
     /// The cell (from 0) that holds `coordinate` along the axis: the end cells extend beyond
     /// the domain. A point on a face belongs to the cell above it.
     pub fn cell_of(&self, coordinate: f64) -> usize {
-        let u = (coordinate - self.min) / (self.max - self.min) * self.cells as f64;
+        let u = (coordinate - self.min) * self.width.1;
         let mut k = if u.is_nan() || u < 0.0 { 0 } else { (u as usize).min(self.cells - 1) };
-        // The division may round across a face: the faces are those of `bounds`.
-        if coordinate < self.bounds(k).0 {
+        // The estimate may round across a face: the faces are those of `bounds`.
+        if k > 0 && coordinate < self.face(k) {
             k -= 1;
-        } else if coordinate >= self.bounds(k).1 {
+        } else if k + 1 < self.cells && coordinate >= self.face(k + 1) {
             k += 1;
         }
         k
     }
 
+    /// The face between cells `j − 1` and `j` \[m\].
+    fn face(&self, j: usize) -> f64 {
+        self.min + self.width.0 * j as f64
+    }
+
     /// The faces of cell `k` along the axis \[m\]: the end cells' outer faces are at infinity.
     pub fn bounds(&self, k: usize) -> (f64, f64) {
-        let face = |j: usize| self.min + (self.max - self.min) * j as f64 / self.cells as f64;
-        let lo = if k == 0 { f64::NEG_INFINITY } else { face(k) };
-        let hi = if k + 1 == self.cells { f64::INFINITY } else { face(k + 1) };
+        let lo = if k == 0 { f64::NEG_INFINITY } else { self.face(k) };
+        let hi = if k + 1 == self.cells { f64::INFINITY } else { self.face(k + 1) };
         (lo, hi)
     }
 }
@@ -200,11 +207,13 @@ pub(super) fn parse(
             ));
         }
     };
+    let width = (max - min) / cells as f64;
     Ok(Profile {
         axis,
         cells,
         min,
         max,
+        width: (width, 1.0 / width),
         interpolation,
         velocity: per_cell(source, "velocity", uniform.velocity, raw.velocity, cells)?,
         density: per_cell(source, "density", uniform.density, raw.density, cells)?,
@@ -298,6 +307,7 @@ mod tests {
             cells,
             min: 0.0,
             max: 2.0,
+            width: (2.0 / cells as f64, cells as f64 / 2.0),
             interpolation: Interpolation::Cell,
             velocity: Located { value: vec![[0.0; 3]; cells], span: None },
             density: Located { value: vec![1.2; cells], span: None },

@@ -28,6 +28,12 @@ DECIMAL = re.compile(r"[-+]?(?:\d+\.?\d*(?:e[-+]?\d+)?|NaN|inf)", re.IGNORECASE)
 # over these short, damped runs such a last-bit difference stays within a few ulps (measured:
 # 6.9e-16 at most, about 6 ulps).
 WIN64_RELATIVE = 1e-14
+# The momentum source of a cell (cloud.momentum_source[k]) is the parcels' change of momentum less
+# their weight's impulse over a step: a difference of two terms of nearly the same size for parcels
+# that accelerate almost freely, so a last-bit difference in their velocities comes out larger
+# relative to it, by the ratio of those terms to their difference (measured: 2.0e-14 against
+# 3e-16 for every other Real of the same run, RiserCells).
+WIN64_SOURCE_RELATIVE = 1e-12
 
 
 def numbers(line: str) -> tuple[str, list[float]]:

@@ -196,33 +196,37 @@ def test_the_arm_linux_command_under_qemu_builds_every_scene_byte_for_byte(tmp_p
         assert fmu.read_bytes() == reference_build(fmu.name).read_bytes(), fmu.name
 
 
-def csv_apart(got: str, want: str) -> tuple[float, int, int]:
+def csv_apart(got: str, want: str) -> tuple[float, float, int, int]:
     """How far a reference CSV `got` is from `want`: the largest relative difference of a Real,
-    the largest difference of `solver.steps`, and the lines that differ. Every other column (the
-    time, the counts) must be the same; the files must have the same header and lines."""
+    of a momentum source (see foreign.WIN64_SOURCE_RELATIVE), the largest difference of
+    `solver.steps`, and the lines that differ. Every other column (the time, the counts) must be
+    the same; the files must have the same header and lines."""
     rows, theirs = got.splitlines(), want.splitlines()
     assert rows[0] == theirs[0] and len(rows) == len(theirs)
     header = theirs[0].split(",")
-    worst, steps, differing = 0.0, 0, 0
+    worst, source, steps, differing = 0.0, 0.0, 0, 0
     for mine, their in zip(rows[1:], theirs[1:], strict=True):
         differing += mine != their
         for name, a, b in zip(header, mine.split(","), their.split(","), strict=True):
             if name == '"solver.steps"':
                 steps = max(steps, abs(int(a) - int(b)))
+            elif "momentum_source" in name:
+                source = max(source, foreign.apart(a, b))
             elif "." in b or "e" in b or "inf" in b.lower():
                 worst = max(worst, foreign.apart(a, b))
             else:
                 assert a == b, f"{name}: {a} against {b}"
-    return worst, steps, differing
+    return worst, source, steps, differing
 
 
 def test_the_windows_command_under_wine_builds_every_scene_as_on_linux(tmp_path):
     """Every FMU byte for byte, but for the reference results of some clouds: the command runs
     the scene's default experiment on the host, with the Windows C library's pow and exp,
     which round the last bit differently from glibc's in rare cases (as the win64 DLL does,
-    test_platforms.py). There a Real may differ within WIN64_RELATIVE, and the adaptive
-    method's count of accepted steps by one where such a last-bit difference flips an accept
-    or reject decision; the time and every other integer are the same."""
+    test_platforms.py). There a Real may differ within WIN64_RELATIVE (a cell's momentum source,
+    a difference of nearly equal terms, within WIN64_SOURCE_RELATIVE), and the adaptive method's
+    count of accepted steps by one where such a last-bit difference flips an accept or reject
+    decision; the time and every other integer are the same."""
     program, _, env = foreign.wine(tmp_path)
     command = command_of("win64", tmp_path)
     version = subprocess.run([program, str(command), "--version"], capture_output=True, text=True, env=env, check=True)
@@ -235,7 +239,7 @@ def test_the_windows_command_under_wine_builds_every_scene_as_on_linux(tmp_path)
         assert done.returncode == 0, done.stderr
     built = sorted(out.glob("*.fmu"))
     assert len(built) == (2 if "aarch64" in platforms() else 1) * len(SCENES)
-    identical, lines, differing, worst, steps = 0, 0, 0, 0.0, 0
+    identical, lines, differing, worst, source, steps = 0, 0, 0, 0.0, 0.0, 0
     for fmu in built:
         if fmu.read_bytes() == reference_build(fmu.name).read_bytes():
             identical += 1
@@ -247,13 +251,15 @@ def test_the_windows_command_under_wine_builds_every_scene_as_on_linux(tmp_path)
                 if x == y:
                     continue
                 assert entry.endswith("_out.csv"), f"{fmu.name}: {entry} differs"
-                far, apart_steps, changed = csv_apart(x.decode(), y.decode())
-                worst, steps = max(worst, far), max(steps, apart_steps)
+                far, far_source, apart_steps, changed = csv_apart(x.decode(), y.decode())
+                worst, source, steps = max(worst, far), max(source, far_source), max(steps, apart_steps)
                 lines += len(y.decode().splitlines()) - 1
                 differing += changed
     print(f"win64 command: {identical} of {len(built)} FMUs byte for byte; the others' reference CSVs differ in "
-          f"{differing} of {lines} lines, Reals by {worst:.2g} relative at most, solver.steps by {steps} at most")
+          f"{differing} of {lines} lines, Reals by {worst:.2g} relative at most (momentum sources by {source:.2g}), "
+          f"solver.steps by {steps} at most")
     assert worst <= foreign.WIN64_RELATIVE
+    assert source <= foreign.WIN64_SOURCE_RELATIVE
     assert steps <= 1
 
 
