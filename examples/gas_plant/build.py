@@ -29,24 +29,33 @@ MODEL_NAME = "RiserGas"
 DEFAULT_OUT = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))) / "fmu"
 
 
-def build_fmu(out_dir: pathlib.Path | str = DEFAULT_OUT) -> pathlib.Path:
-    """Builds ``<out_dir>/RiserGas.fmu`` (replacing it atomically) and returns its path."""
+def build_pythonfmu(files: dict[str, str], script: str, name: str, out_dir: pathlib.Path | str) -> pathlib.Path:
+    """``pythonfmu build`` of `script` with the other `files` (file name -> text, all written into a
+    temporary folder; the others become project files, beside the script in ``resources/``); moves the
+    FMU `name`.fmu into `out_dir` (replacing it atomically) and returns its path."""
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="riser-gas-") as tmp:
+    with tempfile.TemporaryDirectory(prefix=f"{name}-") as tmp:
         work = pathlib.Path(tmp)
-        shutil.copy2(MODEL_FILE, work / MODEL_FILE.name)
+        for file, text in files.items():
+            (work / file).write_text(text)
+        others = [file for file in files if file != script]
         env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
-        done = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", MODEL_FILE.name, "-d", "fmu"],
+        done = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", script, "-d", "fmu", *others],
                               cwd=work, env=env, capture_output=True, text=True)
-        built = work / "fmu" / f"{MODEL_NAME}.fmu"
+        built = work / "fmu" / f"{name}.fmu"
         if done.returncode != 0 or not built.is_file():
             raise RuntimeError(f"pythonfmu build failed (exit {done.returncode}):\n{done.stdout}{done.stderr}")
-        target = out_dir / f"{MODEL_NAME}.fmu"
-        partial = out_dir / f".{MODEL_NAME}.fmu.{os.getpid()}"
+        target = out_dir / f"{name}.fmu"
+        partial = out_dir / f".{name}.fmu.{os.getpid()}"
         shutil.copyfile(built, partial)
         os.replace(partial, target)
     return target
+
+
+def build_fmu(out_dir: pathlib.Path | str = DEFAULT_OUT) -> pathlib.Path:
+    """Builds ``<out_dir>/RiserGas.fmu`` (replacing it atomically) and returns its path."""
+    return build_pythonfmu({MODEL_FILE.name: MODEL_FILE.read_text()}, MODEL_FILE.name, MODEL_NAME, out_dir)
 
 
 def main(argv=None) -> int:

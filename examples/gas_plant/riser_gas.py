@@ -63,8 +63,6 @@ class RiserGas(Fmi2Slave):
             "initial_velocity": 0.0,  # m/s
             "coupling": SEMI_IMPLICIT,
             "tolerance": 1e-10,
-            "force_on_fluid": 0.0,  # N
-            "force_coefficient": 0.0,  # kg/s
         }
         self.u = 0.0
         self.substep = 1e-3  # s, the first sub-step size; then the controller's
@@ -86,12 +84,7 @@ class RiserGas(Fmi2Slave):
                                        **parameter, **self.accessors("coupling")))
         self.register_variable(Real("tolerance", description="Relative tolerance of the sub-steps inside a "
                                     "communication step [1]", **parameter, **self.accessors("tolerance")))
-        self.register_variable(Real("force_on_fluid", causality=Fmi2Causality.input,
-                                    description="Force of the particles on the gas, along the riser [N]",
-                                    **self.accessors("force_on_fluid")))
-        self.register_variable(Real("force_coefficient", causality=Fmi2Causality.input,
-                                    description="-d(force_on_fluid)/dU at frozen particle velocities [kg/s]",
-                                    **self.accessors("force_coefficient")))
+        self.register_particle_inputs()
         outputs = {
             "velocity": ("Gas velocity U [m/s]", lambda: self.u),
             "volume_flow": ("Volume flow Q = A U [m3/s]", lambda: self.area * self.u),
@@ -106,6 +99,23 @@ class RiserGas(Fmi2Slave):
         for name, (text, getter) in outputs.items():
             self.register_variable(Real(name, causality=Fmi2Causality.output, description=text, getter=getter,
                                         setter=None))
+
+    def register_particle_inputs(self) -> None:
+        """The particles' force on the gas and its coefficient, one input each (a gas model of several
+        cells registers one of each per cell, and sums them in ``particle_load``)."""
+        self.values |= {"force_on_fluid": 0.0, "force_coefficient": 0.0}  # N, kg/s
+        self.register_variable(Real("force_on_fluid", causality=Fmi2Causality.input,
+                                    description="Force of the particles on the gas, along the riser [N]",
+                                    **self.accessors("force_on_fluid")))
+        self.register_variable(Real("force_coefficient", causality=Fmi2Causality.input,
+                                    description="-d(force_on_fluid)/dU at frozen particle velocities [kg/s]",
+                                    **self.accessors("force_coefficient")))
+
+    def particle_load(self) -> tuple[float, float]:
+        """The particles' force on the whole gas column F_p [N] and its coefficient C [kg/s], held over
+        the step (C = 0 in the explicit coupling)."""
+        v = self.values
+        return v["force_on_fluid"], (v["force_coefficient"] if v["coupling"] == SEMI_IMPLICIT else 0.0)
 
     def accessors(self, name: str) -> dict:
         def setter(value, name=name):
@@ -154,8 +164,7 @@ class RiserGas(Fmi2Slave):
         """
         v = self.values
         m = self.mass
-        f_p = v["force_on_fluid"]
-        c = v["force_coefficient"] if v["coupling"] == SEMI_IMPLICIT else 0.0
+        f_p, c = self.particle_load()
         scale = v["tolerance"] * v["fan.q_max"] / self.area
 
         def rosenbrock_euler(u: float, dt: float) -> float:
