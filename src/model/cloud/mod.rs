@@ -47,6 +47,17 @@ pub const PARALLEL_FROM: usize = 1024;
 /// every thread count.
 const CHUNK: usize = 256;
 
+/// Below this many active parcels, exponential Euler runs the one-particle kernel parcel by parcel
+/// instead of the vector lanes.
+///
+/// Why: the lanes run a whole group (up to 8 parcels with AVX-512) whatever it holds, and cost
+/// about what 2 one-particle steps cost (`cargo bench --bench cloud_cost`: 318 ns per group step
+/// against 150 ns per parcel step for the scalar loop), so one or two parcels are faster alone.
+/// It depends on the active count only, never on the chunks or the threads, so that the results
+/// stay the same for every thread count; a cloud of one parcel then gives the one-particle
+/// scene's bits (`cargo bench --bench one_parcel` times the two side by side).
+const LANES_FROM: usize = 3;
+
 /// The domain a step keeps the parcels in, with the reflecting walls' parameters as they are now.
 #[derive(Clone, Copy, Debug)]
 pub struct Boundary<'a> {

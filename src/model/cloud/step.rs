@@ -11,7 +11,9 @@ use crate::solver::batch::{self, BatchProblem, BatchState};
 use crate::solver::{FixedStep, Integrator, Method, Scheme, SolveError};
 
 use super::walls::{self, Fate};
-use super::{Boundary, CHUNK, Cloud, Failing, Feed, FluidField, Frozen, Leg, Motion, Step, cells, injection};
+use super::{
+    Boundary, CHUNK, Cloud, Failing, Feed, FluidField, Frozen, LANES_FROM, Leg, Motion, Step, cells, injection,
+};
 
 /// What one chunk's step returns: its internal steps, or its first failing parcel and the error.
 type ChunkResult = Result<u64, (usize, SolveError)>;
@@ -119,7 +121,9 @@ impl Cloud {
         let (weights, parcel_size) = (&self.weight[..active], self.parcel_size);
         let old = &self.motion[..active];
         let vector_step = match template {
-            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => Some(step),
+            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) if active >= LANES_FROM => {
+                Some(step)
+            }
             _ => None,
         };
         type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut ChunkBuffers));

@@ -1,7 +1,5 @@
 //! fmi2DoStep: a communication step of the particle, or of every parcel of the cloud.
 
-use std::sync::Arc;
-
 use crate::decimal::{Decimal, Decimals};
 use crate::solver::{Method, SolveError};
 
@@ -10,7 +8,6 @@ use super::super::cloud::{Boundary, Failing, Feed, FluidField, Step};
 use super::super::layout::{Layout, Quantity};
 use super::super::lifecycle::States;
 use super::super::logging::LogCategory;
-use super::super::variables::Causality;
 #[cfg(feature = "fault-injection")]
 use super::INJECTED_FAULT_STEP;
 use super::{CallResult, Failure, Gas, Instance, Status, TIME_TOLERANCE};
@@ -48,10 +45,8 @@ impl Instance {
                 Decimal(stop)
             )));
         }
-        for (vr, var) in self.layout.variables.iter().enumerate() {
-            if var.causality == Causality::Input {
-                self.check_value(var, self.values[vr])?;
-            }
+        for &vr in self.layout.inputs() {
+            self.check_value(&self.layout.variables[vr as usize], self.values[vr as usize])?;
         }
         let motion = match &self.body {
             Body::Particle(motion) => *motion,
@@ -159,13 +154,14 @@ impl Instance {
             fluid_end.extend(end.iter());
         }
         let forces = self.forces();
-        let layout = Arc::clone(&self.layout);
+        // Borrowed, not an Arc clone: its atomic count was a tenth of a one-parcel cloud's doStep.
+        let layout = &*self.layout;
         let boundary = layout.cloud.as_ref().and_then(|c| c.domain.as_ref()).map(|domain| Boundary {
             domain,
             restitution: self.quantity(Quantity::WallRestitution, 0).unwrap_or(1.0),
             friction: self.quantity(Quantity::WallFriction, 0).unwrap_or(0.0),
         });
-        let feed = self.feed(&layout);
+        let feed = self.feed(layout);
         let field = match &layout.profile {
             None => FluidField::Uniform { fluid: &fluids[0], a_f: accelerations[0] },
             Some(profile) => FluidField::Cells { profile, fluids, a_f: accelerations },

@@ -79,6 +79,9 @@ pub struct Layout {
     blocks: Vec<ParcelBlock>,
     /// The value reference of each quantity's first component, by [`Quantity`] position.
     offsets: [Option<u32>; Quantity::ALL.len()],
+    /// The value references of the inputs, in order: what every doStep checks (a handful, where
+    /// the variables of a profile scene are hundreds).
+    inputs: Vec<u32>,
 }
 
 /// One effect the scene declares, and the value references of its variables.
@@ -111,6 +114,11 @@ impl Layout {
     /// [`Quantity::shared`] one).
     pub fn vr(&self, quantity: Quantity) -> Option<u32> {
         self.offsets[quantity.index()]
+    }
+
+    /// The value references of the inputs (never per parcel), in order.
+    pub fn inputs(&self) -> &[u32] {
+        &self.inputs
     }
 
     /// The number of cells of the fluid inputs: the profile's, or 1 for a uniform fluid.

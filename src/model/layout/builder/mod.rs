@@ -398,6 +398,9 @@ impl Layout {
             effects: declared_effects,
             cloud: scene.cloud.clone(),
             profile: scene.fluid.profile.clone(),
+            inputs: (0..b.variables.len() as u32)
+                .filter(|&vr| b.variables[vr as usize].causality == Causality::Input)
+                .collect(),
             variables: b.variables,
             blocks,
             offsets: b.offsets,
