@@ -86,6 +86,13 @@ def print_estimates(fit, parameters: Sequence[tuple[str, str, float, float]], di
               f"guess {fit.guess[i] * scale:g}")
 
 
+def print_written(out: pathlib.Path, what: str, wall: float, *others: pathlib.Path) -> None:
+    """The last line of a study: how long `what` took, and the CSV files and `others` it wrote in `out`."""
+    csvs = ", ".join(sorted(p.name for p in out.glob("*.csv")))
+    rest = ", ".join(p.name for p in others[:-1])
+    print(f"{what} in {wall:.1f} s; wrote {csvs}, {rest} and {others[-1].name} in {out}")
+
+
 def missing_fmu(fmu: pathlib.Path, build: str) -> str:
     """The error for an FMU that is not there: where it was looked for and the command that
     builds it."""

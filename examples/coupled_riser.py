@@ -71,7 +71,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from common import FMU_DIR, REPO, arguments, pyplot, save_figure, write_rows
+from common import FMU_DIR, REPO, arguments, print_written, pyplot, save_figure, write_rows
 
 SCENE_FILE = REPO / "examples" / "scenes" / "coupled-riser.toml"
 SYSTEM_FILE = REPO / "examples" / "gas_plant" / "OspSystemStructure.xml"
@@ -405,29 +405,53 @@ def write_system(path: pathlib.Path, gas_fmu: pathlib.Path, cloud_fmu: pathlib.P
     return path
 
 
+@dataclasses.dataclass
+class Cosim:
+    """libcosim running a system structure of a ``gas`` and a ``cloud`` simulator, with a last-value observer."""
+
+    execution: object
+    observer: object
+    #: simulator name -> (slave index, variable name -> value reference)
+    slaves: dict
+    step: float
+
+    @staticmethod
+    def load(system: pathlib.Path) -> Cosim:
+        from libcosimpy.CosimExecution import CosimExecution
+        from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+        from libcosimpy.CosimObserver import CosimObserver
+
+        log_output_level(CosimLogLevel.ERROR)
+        execution = CosimExecution.from_osp_config_file(str(system))
+        slaves = {}
+        for name in ("gas", "cloud"):
+            index = execution.slave_index_from_instance_name(name)
+            slaves[name] = (index, {v.name.decode(): v.reference for v in execution.slave_variables(index)})
+        observer = CosimObserver.create_last_value()
+        assert execution.add_observer(observer=observer)
+        step = float(ET.parse(system).getroot().find(f"{{{OSP_NS}}}BaseStepSize").text)
+        return Cosim(execution, observer, slaves, step)
+
+    def advance(self, k: int) -> None:
+        """Step `k` (from 0), or an error saying which failed."""
+        if not self.execution.step():
+            raise RuntimeError(f"libcosim: step {k + 1} failed")
+
+    def read(self, simulator: str, names: list[str]) -> list[float]:
+        """The last values of `names` of `simulator`."""
+        index, refs = self.slaves[simulator]
+        return self.observer.last_real_values(index, [refs[n] for n in names])
+
+
 def run_libcosim(system: pathlib.Path, steps: int) -> np.ndarray:
     """libcosim on the system structure: rows (t, U, v_p, F_p, C) after each of `steps` steps."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_osp_config_file(str(system))
-    gas = execution.slave_index_from_instance_name("gas")
-    cloud = execution.slave_index_from_instance_name("cloud")
-    gv = {v.name.decode(): v.reference for v in execution.slave_variables(gas)}
-    cv = {v.name.decode(): v.reference for v in execution.slave_variables(cloud)}
-    observer = CosimObserver.create_last_value()
-    assert execution.add_observer(observer=observer)
-    step = float(ET.parse(system).getroot().find(f"{{{OSP_NS}}}BaseStepSize").text)
+    cosim = Cosim.load(system)
     rows = []
     for k in range(steps):
-        if not execution.step():
-            raise RuntimeError(f"libcosim: step {k + 1} failed")
-        u = observer.last_real_values(gas, [gv["velocity"]])
-        p = observer.last_real_values(cloud, [cv[n] for n in ("cloud.mean_velocity.z", "cloud.force_on_fluid.z",
-                                                               "cloud.force_coefficient")])
-        rows.append([(k + 1) * step] + u + p)
+        cosim.advance(k)
+        u = cosim.read("gas", ["velocity"])
+        p = cosim.read("cloud", ["cloud.mean_velocity.z", "cloud.force_on_fluid.z", "cloud.force_coefficient"])
+        rows.append([(k + 1) * cosim.step] + u + p)
     return np.array(rows)
 
 
@@ -851,8 +875,7 @@ def main(argv=None) -> int:
         shutil.rmtree(workdir / plant.gas.name, ignore_errors=True)
     png = plot(results, args.out / "coupled_riser.png")
     tables = write_tables(results, args.out / "tables.md")
-    print(f"all studies in {wall:.1f} s; wrote {', '.join(sorted(p.name for p in args.out.glob('*.csv')))}, "
-          f"OspSystemStructure.xml, {tables.name} and {png.name} in {args.out}")
+    print_written(args.out, "all studies", wall, args.out / "OspSystemStructure.xml", tables, png)
     return 0
 
 

@@ -61,8 +61,8 @@ import numpy as np
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))  # common.py and coupled_riser.py, in examples/
 
-from common import FMU_DIR, REPO, arguments, pyplot, save_figure, write_rows  # noqa: E402
-from coupled_riser import OSP_NS, Fmu, Riser, build_cloud_fmus  # noqa: E402
+from common import FMU_DIR, REPO, arguments, print_written, pyplot, save_figure, write_rows  # noqa: E402
+from coupled_riser import OSP_NS, Cosim, Fmu, Riser, build_cloud_fmus  # noqa: E402
 
 SCENE_FILE = REPO / "examples" / "scenes" / "pneumatic-line.toml"
 SYSTEM_FILE = HERE / "OspSystemStructure.xml"
@@ -238,26 +238,13 @@ def write_system(path: pathlib.Path, line: Line, step: float) -> pathlib.Path:
 
 def run_libcosim(system: pathlib.Path, line: Line, steps: int) -> np.ndarray:
     """libcosim on the system structure: rows (t, U, inlet pressure, source of cell 1, source of cell K)."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_osp_config_file(str(system))
-    gas = execution.slave_index_from_instance_name("gas")
-    cloud = execution.slave_index_from_instance_name("cloud")
-    gv = {v.name.decode(): v.reference for v in execution.slave_variables(gas)}
-    cv = {v.name.decode(): v.reference for v in execution.slave_variables(cloud)}
-    observer = CosimObserver.create_last_value()
-    assert execution.add_observer(observer=observer)
-    step = float(ET.parse(system).getroot().find(f"{{{OSP_NS}}}BaseStepSize").text)
-    ends = [cv["cloud.momentum_source[1].z"], cv[f"cloud.momentum_source[{line.cells}].z"]]
+    cosim = Cosim.load(system)
+    ends = ["cloud.momentum_source[1].z", f"cloud.momentum_source[{line.cells}].z"]
     rows = []
     for i in range(steps):
-        if not execution.step():
-            raise RuntimeError(f"libcosim: step {i + 1} failed")
-        u = observer.last_real_values(gas, [gv["velocity"], gv["inlet_pressure"]])
-        rows.append([(i + 1) * step] + u + observer.last_real_values(cloud, ends))
+        cosim.advance(i)
+        rows.append([(i + 1) * cosim.step] + cosim.read("gas", ["velocity", "inlet_pressure"])
+                    + cosim.read("cloud", ends))
     return np.array(rows)
 
 
@@ -439,8 +426,7 @@ def main(argv=None) -> int:
         wall = time.perf_counter() - start
     tables = write_tables(results, args.out / "tables.md")
     png = plot(results, args.out / "pneumatic_line.png")
-    print(f"all runs in {wall:.1f} s; wrote {', '.join(sorted(p.name for p in args.out.glob('*.csv')))}, "
-          f"OspSystemStructure.xml, {tables.name} and {png.name} in {args.out}")
+    print_written(args.out, "all runs", wall, args.out / "OspSystemStructure.xml", tables, png)
     return 0
 
 

@@ -18,6 +18,7 @@ each instance's list by ``componentEnvironment``, which the FMU passes back unch
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 import importlib.util
 import itertools
@@ -88,6 +89,27 @@ class LogMessage:
 
 _SINKS: dict[int, list[LogMessage]] = {}
 _ENVIRONMENTS = itertools.count(1)
+
+
+def read_csv(path: pathlib.Path) -> list[dict]:
+    """An example's CSV file as rows of {column: value}, each value a float where it reads as one."""
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        for key, value in row.items():
+            try:
+                row[key] = float(value)
+            except ValueError:
+                pass
+    return rows
+
+
+def assert_masters_agree(rows: list[dict], names, rtol: float = 1e-12) -> None:
+    """An example's masters.csv: each ``<name>_fmpy`` column equals ``<name>_libcosim`` to `rtol`."""
+    for name in names:
+        a = np.array([r[f"{name}_fmpy"] for r in rows])
+        b = np.array([r[f"{name}_libcosim"] for r in rows])
+        np.testing.assert_allclose(b, a, rtol=rtol, atol=0.0, err_msg=name)
 
 
 def cargo_env() -> dict:

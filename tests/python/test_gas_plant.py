@@ -24,7 +24,6 @@ never a skip).
 
 from __future__ import annotations
 
-import csv
 import math
 import pathlib
 import tomllib
@@ -37,7 +36,7 @@ from fmpy import read_model_description, simulate_fmu
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import load_example
+from conftest import assert_masters_agree, load_example, read_csv
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SCENE = REPO / "examples" / "scenes" / "coupled-riser.toml"
@@ -93,18 +92,6 @@ def force_coefficient(s: dict, slip: float) -> float:
     q = 0.15 * (s["rho_f"] * slip * 2.0 * s["radius"] / s["mu"]) ** 0.687
     k = 6.0 * math.pi * s["mu"] * s["radius"] * (1.0 + q)
     return s["count"] * s["parcel_size"] * k * (1.0 + 0.687 * q / (1.0 + q))
-
-
-def read_csv(path: pathlib.Path) -> list[dict]:
-    with path.open() as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        for key, value in row.items():
-            try:
-                row[key] = float(value)
-            except ValueError:
-                pass
-    return rows
 
 
 # ---------------------------------------------------------------------------------------------
@@ -174,10 +161,7 @@ def test_fmpy_loop_and_libcosim_agree(example):
     out, _, _ = example
     rows = read_csv(out / "masters.csv")
     assert len(rows) == 50
-    for name in ("U", "v_p", "F_p", "C"):
-        a = np.array([r[f"{name}_fmpy"] for r in rows])
-        b = np.array([r[f"{name}_libcosim"] for r in rows])
-        np.testing.assert_allclose(b, a, rtol=1e-12, atol=0.0)
+    assert_masters_agree(rows, ("U", "v_p", "F_p", "C"))
     u = np.array([r["U_fmpy"] for r in rows])
     assert u[0] - u[-1] > 1.0, "the gas slowed: the comparison is not of two constant series"
 

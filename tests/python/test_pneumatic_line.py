@@ -20,7 +20,6 @@ libcosimpy and pythonfmu are pinned requirements: without them this module fails
 
 from __future__ import annotations
 
-import csv
 import math
 import pathlib
 import tomllib
@@ -33,7 +32,7 @@ from fmpy import read_model_description
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import load_example
+from conftest import assert_masters_agree, load_example, read_csv
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SCENE = REPO / "examples" / "scenes" / "pneumatic-line.toml"
@@ -44,18 +43,6 @@ line_example = load_example("pneumatic_line/pneumatic_line", "example_pneumatic_
 
 # ---------------------------------------------------------------------------------------------
 # Independent expectations
-
-
-def read_csv(path: pathlib.Path) -> list[dict]:
-    with path.open() as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        for key, value in row.items():
-            try:
-                row[key] = float(value)
-            except ValueError:
-                pass
-    return rows
 
 
 def sand() -> dict:
@@ -253,10 +240,7 @@ def test_fmpy_loop_and_libcosim_agree(example):
     1e-12 relative, over a run in which the gas slows as the sand fills the riser."""
     rows = read_csv(example / "masters.csv")
     cells = line_example.SCENE_CELLS
-    for name in ("U", "inlet_pressure", "source_1", f"source_{cells}"):
-        a = np.array([r[f"{name}_fmpy"] for r in rows])
-        b = np.array([r[f"{name}_libcosim"] for r in rows])
-        np.testing.assert_allclose(b, a, rtol=1e-12, atol=0.0)
+    assert_masters_agree(rows, ("U", "inlet_pressure", "source_1", f"source_{cells}"))
     u = np.array([r["U_fmpy"] for r in rows])
     assert u[0] - u[-1] > 0.1, "the gas slowed: the comparison is not of two constant series"
 
