@@ -154,7 +154,7 @@ impl Instance {
             fluid_end.extend(end.iter());
         }
         let forces = self.forces();
-        // Borrowed, not an Arc clone: its atomic count was a tenth of a one-parcel cloud's doStep.
+        // Borrowed, not an Arc clone: no atomic increment and decrement at every doStep.
         let layout = &*self.layout;
         let boundary = layout.cloud.as_ref().and_then(|c| c.domain.as_ref()).map(|domain| Boundary {
             domain,

@@ -79,8 +79,8 @@ pub struct Layout {
     blocks: Vec<ParcelBlock>,
     /// The value reference of each quantity's first component, by [`Quantity`] position.
     offsets: [Option<u32>; Quantity::ALL.len()],
-    /// The value references of the inputs, in order: what every doStep checks (a handful, where
-    /// the variables of a profile scene are hundreds).
+    /// The value references of the inputs, in order: what every doStep checks (the parameters and
+    /// outputs, most of the variables, need no check there).
     inputs: Vec<u32>,
 }
 
