@@ -25,6 +25,10 @@
 //! * (d) the kernel per block of 256 particles, from rayon: on a 1-thread pool and on all cores
 //!   (the N = 1 figure is mostly the cost of a parallel call).
 //!
+//! Then the cloud model (the instance's doStep) on one thread and on all, and, for N ≥ 10⁴, its
+//! speed-up on all threads against this machine's own for two independent processes of (b) in
+//! the same run (issue M: at least 0.9 of it), each process a fresh run of this binary.
+//!
 //! Each figure is the median of several repetitions of at least 50 ms each (10 ms with
 //! `--quick`). A repetition starts the cloud from its initial state, and so does every tenth
 //! communication step within it (a copy of 48 bytes per particle per 100 particle-steps, inside
@@ -404,7 +408,59 @@ fn measure(case: &mut Case, n: usize, options: Options) -> f64 {
     times[times.len() / 2] / (calls as f64 * n as f64 * STEPS as f64) * 1e9
 }
 
+/// `--reference-child N CALLS`: the machine-speed-up child ([`machine_speedup`]): `CALLS` calls of
+/// the (b) reference loop over N particles; prints the seconds they took.
+fn reference_child(args: &[String]) {
+    let (n, calls): (usize, usize) = (args[0].parse().expect("N"), args[1].parse().expect("CALLS"));
+    let mut case = reference_cases().swap_remove(1);
+    let mut cloud = Cloud::new(n);
+    let start = Instant::now();
+    for call in 0..calls {
+        if call > 0 && call % RESTART == 0 {
+            cloud.restart();
+        }
+        (case.advance)(&mut cloud);
+    }
+    std::hint::black_box(&cloud.motion);
+    println!("{}", start.elapsed().as_secs_f64());
+}
+
+/// This machine's own speed-up for two independent processes: the (b) reference loop over `n`
+/// particles for about half a second (`ns` per particle-step), alone and then as two processes at
+/// once, each in a fresh process of this binary; 2 × alone / the slower of the pair, the median of
+/// three. The cloud's two-thread speed-up is measured against it: a machine whose two cores share
+/// one memory system and one power budget does not give two of anything.
+fn machine_speedup(n: usize, ns: f64, options: Options) -> f64 {
+    let calls = ((if options.quick { 0.1 } else { 0.5 }) / (ns * 1e-9 * n as f64 * STEPS as f64)).ceil() as usize;
+    let exe = std::env::current_exe().expect("the bench's own path");
+    let spawn = || {
+        std::process::Command::new(&exe)
+            .args(["--reference-child", &n.to_string(), &calls.to_string()])
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .expect("a child process")
+    };
+    let seconds = |child: std::process::Child| -> f64 {
+        let out = child.wait_with_output().expect("the child's output");
+        String::from_utf8_lossy(&out.stdout).trim().parse().expect("the child's seconds")
+    };
+    let mut ratios: Vec<f64> = (0..3)
+        .map(|_| {
+            let alone = seconds(spawn());
+            let (a, b) = (spawn(), spawn());
+            let pair = seconds(a).max(seconds(b));
+            2.0 * alone / pair
+        })
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    ratios[1]
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--reference-child") {
+        return reference_child(&args[i + 1..]);
+    }
     let options = Options::from_args();
     let sizes = options.sizes();
     let mut cases: Vec<Case> = reference_cases().into_iter().chain(kernel_cases()).collect();
@@ -449,7 +505,21 @@ fn main() {
          batch) for the rare failing fallback.",
         constants + state
     );
-    model_rows(&sizes, options);
+    let speedups = model_rows(&sizes, options);
+    println!();
+    println!(
+        "Two cores: the cloud's speed-up on all threads against this machine's own for two independent processes of \
+         the (b) reference loop (N >= 10^4, where the cloud runs on its threads):"
+    );
+    println!();
+    println!("| N | machine: two processes of (b) | cloud row | cloud on all threads | cloud / machine |");
+    println!("|---|---|---|---|---|");
+    for (col, &n) in sizes.iter().enumerate().filter(|(_, n)| **n >= 10_000) {
+        let machine = machine_speedup(n, results[1][col], options);
+        for (name, cloud) in &speedups {
+            println!("| {n} | {machine:.2} | {name} | {:.2} | {:.2} |", cloud[col], cloud[col] / machine);
+        }
+    }
 }
 
 /// A cloud scene of `n` sand parcels in air, thrown at up to 5 m/s: drag alone, or every effect
@@ -524,8 +594,10 @@ fn model_ns(n: usize, full: bool, method: &str, options: Options) -> f64 {
 }
 
 /// The cloud model itself (the safe instance: what fmi2DoStep runs), drag only and every effect,
-/// with exponential Euler at a fixed step ([`STEPS`] per doStep) and the default method.
-fn model_rows(sizes: &[usize], options: Options) {
+/// with exponential Euler at a fixed step ([`STEPS`] per doStep) and the default method; returns
+/// each row's speed-up on all threads over one, by size.
+fn model_rows(sizes: &[usize], options: Options) -> Vec<(String, Vec<f64>)> {
+    let mut speedups = Vec::new();
     let threads = rayon::current_num_threads();
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     println!();
@@ -558,9 +630,10 @@ fn model_rows(sizes: &[usize], options: Options) {
                 println!("| {name:58} | {} |", text.join(" | "));
                 per_thread.push(cells);
             }
-            let speedup: Vec<String> =
-                per_thread[0].iter().zip(&per_thread[1]).map(|(a, b)| format!("{:>10.2}", a / b)).collect();
-            println!("| {:58} | {} |", "  speed-up on all threads", speedup.join(" | "));
+            let speedup: Vec<f64> = per_thread[0].iter().zip(&per_thread[1]).map(|(a, b)| a / b).collect();
+            let text: Vec<String> = speedup.iter().map(|x| format!("{x:>10.2}")).collect();
+            println!("| {:58} | {} |", "  speed-up on all threads", text.join(" | "));
+            speedups.push((format!("{}, {method}", if full { "every effect" } else { "drag only" }), speedup));
         }
     }
     let motion = std::mem::size_of::<particle_drag_fmu::model::cloud::Motion>();
@@ -570,4 +643,5 @@ fn model_rows(sizes: &[usize], options: Options) {
          second buffer), radius and density 16 B, weight and entry time 16 B, slot and parcel index 8 B: {} B.",
         2 * motion + 16 + 16 + 8
     );
+    speedups
 }
