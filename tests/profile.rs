@@ -326,6 +326,73 @@ fn the_momentum_source_is_what_the_parcels_gained_less_their_weight_and_buoyancy
     }
 }
 
+/// The cloud of [`exchanging`] empty at the start and fed instead: 0.02 kg/s in parcels of 1e-4 kg
+/// (two in a step of 10 ms, each at its own time), appearing in a box across the four cells at
+/// 0.5 m/s up and 0.1 m/s along x.
+fn fed_exchanging(method: &str) -> String {
+    exchanging(method).replace("count = 40\nparcel_size = 250.0\n", "count = 100\ninitial = 0\n").replace(
+        "[effects.gravity]",
+        "[cloud.injection]\nmass_flow = 0.02\nparcel_mass = 1e-4\n\
+             position = { box = { min = [-0.01, -0.01, 0.3], max = [0.01, 0.01, 1.7] } }\n\
+             velocity = [0.1, 0.0, 0.5]\nradius = { uniform = { min = 20e-6, max = 90e-6 } }\n\
+             density = 2650.0\nseed = 4\n[effects.gravity]",
+    )
+}
+
+#[test]
+fn the_momentum_source_of_a_fed_cloud_counts_each_newcomer_from_its_feed_velocity_and_time() {
+    // Σ_k source·h = −(ΔP − the momentum fed − the impulse of gravity and buoyancy) at every step:
+    // P = cloud.mass × cloud.mean_velocity; the feed brings each parcel's mass m at 0.5 m/s (z) and
+    // 0.1 m/s (x); the weight acts on the parcels there before the step for all of it, and on each
+    // newcomer from its feed time τ_j = ((j + 1)·m − pending)/ṁ on (the schedule of the feed).
+    let g = 9.80665 * (1.0 - 1.2 / 2650.0);
+    let (h, m, flow, fed_velocity) = (0.01, 1e-4, 0.02, [0.1, 0.0, 0.5]);
+    for method in METHODS {
+        let mut i = instance(&fed_exchanging(method));
+        for (k, a) in [(1, 0.4), (2, -0.2), (3, 0.0), (4, 1.1)] {
+            set(&mut i, &format!("fluid.acceleration[{k}].z"), a);
+        }
+        let momentum = |i: &mut Instance| {
+            let (mass, v) = (get(i, "cloud.mass"), vector(i, "cloud.mean_velocity"));
+            (v.map(|c| mass * c), mass)
+        };
+        let mut worst = 0.0_f64;
+        for step in 0..25 {
+            let ((before, mass_before), pending) = (momentum(&mut i), get(&mut i, "inlet.pending_mass"));
+            let injected_before = get(&mut i, "inlet.injected_mass");
+            run(&mut i, 1, h);
+            let (after, _) = momentum(&mut i);
+            let fed = ((get(&mut i, "inlet.injected_mass") - injected_before) / m).round() as usize;
+            assert_eq!(fed, 2, "{method}, step {step}: two parcels fed in each step");
+            let weight_time: f64 = (0..fed).map(|j| h - ((j + 1) as f64 * m - pending) / flow).sum();
+            let weight = g * (mass_before * h + m * weight_time);
+            let mut source = [0.0; 3];
+            for k in 1..=4 {
+                let s = vector(&mut i, &format!("cloud.momentum_source[{k}]"));
+                for c in 0..3 {
+                    source[c] += s[c] * h;
+                }
+            }
+            let brought = fed_velocity.map(|v| fed as f64 * m * v);
+            let gained = [
+                after[0] - before[0] - brought[0],
+                after[1] - before[1] - brought[1],
+                after[2] - before[2] - brought[2] + weight,
+            ];
+            // The momenta the balance is summed from.
+            let norm = |v: [f64; 3]| v.iter().map(|c| c.abs()).sum::<f64>();
+            let scale = norm(before) + norm(after) + norm(brought) + weight;
+            for c in 0..3 {
+                let off = (source[c] + gained[c]).abs() / scale;
+                assert!(off <= 1e-12, "{method}, step {step}, {c}: source {source:?} against {gained:?}");
+                worst = worst.max(off);
+            }
+        }
+        assert_eq!(get_integer(&mut i, "cloud.escaped_count"), 0, "{method}: the parcels stay in the box");
+        println!("{method}: a fed cloud's momentum source against its momentum within {worst:.1e} (relative)");
+    }
+}
+
 #[test]
 fn each_cells_coefficient_linearises_that_cells_force_and_no_other() {
     // The parcels of cloud_riser fall through a gas moving up along z only (the slip is along z),
