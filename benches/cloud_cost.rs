@@ -523,8 +523,9 @@ fn main() {
 }
 
 /// A cloud scene of `n` sand parcels in air, thrown at up to 5 m/s: drag alone, or every effect
-/// (with a fluid acceleration input, so the pressure-gradient and added-mass forces act).
-fn scene(n: usize, full: bool, method: &str) -> String {
+/// (with a fluid acceleration input, so the pressure-gradient and added-mass forces act), on an
+/// instance pool of `threads` threads.
+fn scene(n: usize, full: bool, method: &str, threads: usize) -> String {
     let effects = if full {
         "[effects.gravity]\n[effects.buoyancy]\n[effects.pressure_gradient]\n[effects.added_mass]\n\
          [effects.slip_correction]\n"
@@ -532,7 +533,7 @@ fn scene(n: usize, full: bool, method: &str) -> String {
         ""
     };
     format!(
-        "[model]\nname = \"Bench\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = {n}\nseed = 3\n\
+        "[model]\nname = \"Bench\"\n[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[cloud]\ncount = {n}\nseed = 3\nthreads = {threads}\n\
          radius = {{ lognormal = {{ median = 3e-5, geometric_std = 1.5, min = 1e-5, max = 1e-4 }} }}\n\
          initial_velocity = {{ box = {{ min = [-5.0, -5.0, -5.0], max = [5.0, 5.0, 5.0] }} }}\n{effects}\
          [solver]\nmethod = \"{method}\"\nstep = {STEP:e}\n[outputs]\ncloud = [\"mass\"]\nsolver = [\"steps\"]\n"
@@ -540,8 +541,9 @@ fn scene(n: usize, full: bool, method: &str) -> String {
 }
 
 /// Median ns per parcel-step (per internal step of one parcel) of fmi2DoStep-sized steps of
-/// [`INTERVAL`] through the model's safe instance, restarted from its start every few steps.
-fn model_ns(n: usize, full: bool, method: &str, options: Options) -> f64 {
+/// [`INTERVAL`] through the model's safe instance on `threads` threads, restarted from its start
+/// every few steps.
+fn model_ns(n: usize, full: bool, method: &str, threads: usize, options: Options) -> f64 {
     use particle_drag_fmu::description::Description;
     use particle_drag_fmu::model::layout::Layout;
     use particle_drag_fmu::model::{Instance, LogCategory, LogSink, Status};
@@ -551,7 +553,8 @@ fn model_ns(n: usize, full: bool, method: &str, options: Options) -> f64 {
     impl LogSink for Quiet {
         fn log(&self, _: Status, _: LogCategory, _: &str) {}
     }
-    let layout = Arc::new(Layout::build(&Scene::parse("bench.toml", &scene(n, full, method)).unwrap()).unwrap());
+    let layout =
+        Arc::new(Layout::build(&Scene::parse("bench.toml", &scene(n, full, method, threads)).unwrap()).unwrap());
     let mut i = Instance::new(Arc::clone(&layout), Description::guid_of(&layout), false, Box::new(Quiet));
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
@@ -599,7 +602,6 @@ fn model_ns(n: usize, full: bool, method: &str, options: Options) -> f64 {
 fn model_rows(sizes: &[usize], options: Options) -> Vec<(String, Vec<f64>)> {
     let mut speedups = Vec::new();
     let threads = rayon::current_num_threads();
-    let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     println!();
     println!(
         "The cloud model (Instance::do_step of {} ms, what fmi2DoStep runs; ns per parcel per internal step; \
@@ -613,18 +615,14 @@ fn model_rows(sizes: &[usize], options: Options) -> Vec<(String, Vec<f64>)> {
     for full in [false, true] {
         for method in ["exponential_euler", "exponential_rosenbrock"] {
             let mut per_thread = Vec::new();
-            for pool in [Some(&single), None] {
-                let cells: Vec<f64> = sizes
-                    .iter()
-                    .map(|&n| match pool {
-                        Some(p) => p.install(|| model_ns(n, full, method, options)),
-                        None => model_ns(n, full, method, options),
-                    })
-                    .collect();
+            // The instance runs on its own pool, sized by `cloud.threads` (never rayon's global
+            // one, so a 1-thread `install` here would not reach it).
+            for pool in [1, threads] {
+                let cells: Vec<f64> = sizes.iter().map(|&n| model_ns(n, full, method, pool, options)).collect();
                 let name = format!(
                     "{}, {method}, {}",
                     if full { "every effect" } else { "drag only" },
-                    if pool.is_some() { "1 thread".to_string() } else { format!("{threads} threads") }
+                    if pool == 1 { "1 thread".to_string() } else { format!("{threads} threads") }
                 );
                 let text: Vec<String> = cells.iter().map(|ns| format!("{ns:>10.2}")).collect();
                 println!("| {name:58} | {} |", text.join(" | "));
