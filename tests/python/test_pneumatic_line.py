@@ -105,7 +105,8 @@ class Grain:
 
 
 def gas_parameters() -> dict:
-    """The gas FMU's parameter start values, from its model description."""
+    """The gas FMU's parameter start values, from its model description (built by the example: a test
+    that calls this takes the ``example`` fixture)."""
     md = read_model_description(str(line_example.FMU_DIR / f"PneumaticLine{line_example.SCENE_CELLS}.fmu"))
     return {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter"}
 
@@ -145,8 +146,10 @@ def example(tmp_path_factory):
     return out
 
 
-def test_scene_and_gas_agree_on_the_line():
-    """The cloud's cells are the gas model's: the same length, the same K, the same gas density."""
+def test_scene_and_gas_agree_on_the_line(example):
+    """The cloud's cells are the gas model's: the same length, the same K, the same gas density.
+
+    (It reads the gas FMU that the example builds, so it needs the example run first.)"""
     s, p = sand(), gas_parameters()
     assert s["length"] == p["length"]
     assert s["cells"] == line_example.SCENE_CELLS
