@@ -44,6 +44,9 @@ use particle_drag_fmu::solver::batch::{self, BatchProblem, BatchState};
 use rayon::prelude::*;
 use wide::{CmpLt, f64x4};
 
+#[path = "support/machine.rs"]
+mod machine;
+
 /// The communication step \[s\].
 const INTERVAL: f64 = 1e-2;
 /// The internal step \[s\]: 10 per communication step.
@@ -462,6 +465,7 @@ fn main() {
         return reference_child(&args[i + 1..]);
     }
     let options = Options::from_args();
+    println!("{}", machine::describe());
     let sizes = options.sizes();
     let mut cases: Vec<Case> = reference_cases().into_iter().chain(kernel_cases()).collect();
     println!(
