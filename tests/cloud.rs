@@ -32,9 +32,10 @@ fn identical_cloud(method: &str, count: usize) -> String {
 
 #[test]
 fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
-    for method in METHODS {
+    // 1 and 2 parcels take the few-parcel path (no chunks, no lanes), 5 the chunks and lanes.
+    for (method, count) in METHODS.iter().flat_map(|m| [(*m, 1), (*m, 2), (*m, 5)]) {
         let mut one = instance(&one_particle(method));
-        let mut many = instance(&identical_cloud(method, 5));
+        let mut many = instance(&identical_cloud(method, count));
         for i in [&mut one, &mut many] {
             // An accelerating fluid exercises the pressure-gradient and added-mass forces too.
             set(i, "fluid.acceleration.z", 0.5);
@@ -43,29 +44,30 @@ fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
             run(&mut one, 1, 0.01);
             run(&mut many, 1, 0.01);
             let want = [vector(&mut one, "particle.position"), vector(&mut one, "particle.velocity")];
-            for p in 1..=5 {
+            for p in 1..=count {
                 let got = [
                     vector(&mut many, &format!("particle[{p}].position")),
                     vector(&mut many, &format!("particle[{p}].velocity")),
                 ];
-                // Exponential Euler at a fixed step runs in vector lanes in a cloud: its math
-                // functions differ from libm's by an ulp or so; every other method runs the
-                // one-particle kernel.
-                if method == "exponential_euler" {
+                // Exponential Euler at a fixed step runs in vector lanes in a cloud of 3 parcels or
+                // more: its math functions differ from libm's by an ulp or so; every other method,
+                // and every method below 3 parcels, runs the one-particle kernel.
+                if method == "exponential_euler" && count >= 3 {
                     for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
                         assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}, step {step}: {g} vs {w}");
                     }
                 } else {
-                    assert_eq!(got, want, "{method}, step {step}, parcel {p}");
+                    assert_eq!(got, want, "{method}, {count} parcels, step {step}, parcel {p}");
                 }
             }
             let drag = vector(&mut one, "particle.drag_force");
-            let got = vector(&mut many, "particle[3].drag_force");
+            let got = vector(&mut many, &format!("particle[{count}].drag_force"));
             for (g, w) in got.iter().zip(&drag) {
                 assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}: drag {got:?} vs {drag:?}");
             }
         }
-        assert_eq!(get_integer(&mut many, "solver.steps"), 5 * get_integer(&mut one, "solver.steps"), "{method}");
+        let steps = get_integer(&mut one, "solver.steps");
+        assert_eq!(get_integer(&mut many, "solver.steps"), count as i32 * steps, "{method}, {count} parcels");
     }
 }
 

@@ -99,6 +99,9 @@ impl Cloud {
     pub fn advance(&mut self, step: &Step, pool: Option<&ThreadPool>) -> Result<(), (Failing, SolveError)> {
         let Step { field, forces, template, h, boundary, feed, times } = *step;
         let active = self.active;
+        if active < LANES_FROM && boundary.is_none() && feed.is_none() && matches!(field, FluidField::Uniform { .. }) {
+            return self.advance_few(&Frozen { field, forces, h }, template);
+        }
         // The new motion goes to a second buffer, kept only when every parcel succeeded. Each
         // chunk reads the old motion and writes the new (one pass over memory each way), and a
         // cloud with no escapes swaps the buffers instead of copying back.
@@ -223,9 +226,7 @@ impl Cloud {
                 }
             }
         }
-        self.escaped.last_through = [0.0; 6];
-        self.outflow_classes.fill(0.0);
-        self.escaped.last_step = h;
+        self.reset_outflow(h);
         if let Some(boundary) = boundary {
             // What the walls did, counted in slot order.
             for (k, chunk) in scratch.chunk_buffers[..chunks].iter().enumerate() {
@@ -241,6 +242,34 @@ impl Cloud {
         }
         self.scratch = scratch;
         Ok(())
+    }
+
+    /// [`Cloud::advance`] of a cloud of fewer than [`LANES_FROM`] parcels in a uniform fluid, with
+    /// no walls and no feed: the same integration as a chunk's ([`scalar_chunk`]), without the
+    /// chunks' machinery, whose fixed cost per doStep a cloud of one parcel would otherwise pay
+    /// (issue M: one parcel within 1.2× of the one-particle scene).
+    fn advance_few(&mut self, frozen: &Frozen, template: Integrator) -> Result<(), (Failing, SolveError)> {
+        let active = self.active;
+        let Some(&first) = self.motion.first() else {
+            self.steps = 0;
+            self.reset_outflow(frozen.h);
+            return Ok(());
+        };
+        let mut new = [first; LANES_FROM];
+        let new = &mut new[..active];
+        let steps = scalar_chunk(&self.motion[..active], new, &self.particles[..active], frozen, template)
+            .map_err(|(j, e)| (Failing::Parcel(self.id[j] as usize), e))?;
+        self.motion[..active].copy_from_slice(new);
+        self.steps = steps;
+        self.reset_outflow(frozen.h);
+        Ok(())
+    }
+
+    /// A step's outflow counters, before anything has left in it.
+    fn reset_outflow(&mut self, h: f64) {
+        self.escaped.last_through = [0.0; 6];
+        self.outflow_classes.fill(0.0);
+        self.escaped.last_step = h;
     }
 
     /// The step's newcomers (at most `free`), drawn and integrated into `newcomers` (on `pool`
