@@ -17,7 +17,7 @@
 
 use crate::physics::{Fluid, Vec3};
 use crate::scene::{CloudDomain, Profile, WallLaw};
-use crate::solver::{Integrator, Method, Problem, SolveError};
+use crate::solver::{Integrator, Problem, SolveError};
 
 use super::{Frozen, Leg, Motion, crossing};
 
@@ -132,13 +132,8 @@ pub(super) fn advance(
         // would turn a fluid velocity of -0 into +0), so that one cell gives its bits.
         let problem = if t > 0.0 { frozen.problem_in(particle, k).later(t) } else { frozen.problem_in(particle, k) };
         let rest = h - t;
-        let mut end = from;
-        if rest > 0.0 {
-            let mut integrator = from.integrator(template);
-            let (state, stats) = integrator.advance(&problem, &from.state(), rest)?;
-            end.remember(&state, &integrator);
-            steps += stats.accepted;
-        }
+        let (end, stats) = from.advanced(&problem, template, rest)?;
+        steps += stats.accepted;
         let (lo, hi) = profile.bounds(k);
         let x = end.position[axis];
         let passage = Passage { start: from, begin: t, problem, end, cell: k, steps };
@@ -183,14 +178,8 @@ fn held(
     let FluidField::Cells { profile, .. } = frozen.field else { unreachable!("a parcel is held at a cell face") };
     let axis = profile.axis;
     let problem = frozen.problem_in(particle, k).later(t);
-    let rest = frozen.h - t;
-    let mut end = at;
-    if rest > 0.0 {
-        let mut integrator = at.integrator(template);
-        let (state, stats) = integrator.advance(&problem, &at.state(), rest)?;
-        end.remember(&state, &integrator);
-        *steps += stats.accepted;
-    }
+    let (mut end, stats) = at.advanced(&problem, template, frozen.h - t)?;
+    *steps += stats.accepted;
     end.position[axis] = at.position[axis];
     end.velocity[axis] = 0.0;
     end.carried = [f64::NAN; 3];

@@ -14,7 +14,7 @@
 //! for it, once each.
 
 use crate::scene::{CloudDomain, Face};
-use crate::solver::{Integrator, Method, Problem, State};
+use crate::solver::{Integrator, Problem};
 
 use super::Motion;
 
@@ -105,13 +105,8 @@ pub(super) fn locate(
 ) -> Option<Crossing> {
     // A trial integrates on from the latest time known to be inside, by the same method with the
     // memory it had there: ever shorter integrations as the bracket narrows.
-    let from = |m: &Motion, span: f64| -> Option<Motion> {
-        let mut integrator = m.integrator(template);
-        let (state, _): (State, _) = integrator.advance(problem, &m.state(), span).ok()?;
-        let mut after = *m;
-        after.remember(&state, &integrator);
-        Some(after)
-    };
+    let from =
+        |m: &Motion, span: f64| -> Option<Motion> { m.advanced(problem, template, span).ok().map(|(after, _)| after) };
     let (mut face, _) = beyond(domain, &end.position)?;
     let (mut lo, mut hi) = (0.0, h);
     let (mut lo_motion, mut hi_motion) = (*start, *end);
@@ -233,10 +228,7 @@ mod tests {
         let start = motion([0.0; 3], [v0, 0.0, 0.0]);
         let h = 0.02;
         let template = Integrator::new(MethodKind::ExponentialRosenbrock, 1e-12, None);
-        let mut integrator = start.integrator(template);
-        let (state, _) = integrator.advance(&problem, &start.state(), h).unwrap();
-        let mut end = start;
-        end.remember(&state, &integrator);
+        let (end, _) = start.advanced(&problem, template, h).unwrap();
         assert!(end.position[0] > domain.max[0], "the test's parcel must leave in the step");
         let crossing = locate(&start, &end, &problem, template, h, &domain).unwrap();
         let want = -tau * (1.0 - domain.max[0] / (v0 * tau)).ln();

@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::{Particle, Vec3};
 use crate::scene::sampling::stream;
 use crate::scene::{CloudDomain, Face, InjectionPlace, InjectionScene, InjectionVelocity, VectorSpec};
-use crate::solver::{Integrator, Method, SolveError};
+use crate::solver::{Integrator, SolveError};
 
 use super::walls::{self, Fate};
 use super::{Boundary, FluidField, Frozen, Leg, Motion, cells, scalar, vector};
@@ -194,15 +194,8 @@ pub(super) fn arrive(
         }
         FluidField::Uniform { .. } => {
             let problem = frozen.problem(&particle).later(time);
-            let (mut end, mut steps) = (start, 0);
-            let rest = frozen.h - time;
-            if rest > 0.0 {
-                let mut integrator = start.integrator(template);
-                let (state, stats) = integrator.advance(&problem, &start.state(), rest)?;
-                end.remember(&state, &integrator);
-                steps = stats.accepted;
-            }
-            (end, steps, problem, (start, time, None))
+            let (end, stats) = start.advanced(&problem, template, frozen.h - time)?;
+            (end, stats.accepted, problem, (start, time, None))
         }
     };
     let mut fate = Fate::Inside;

@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::{Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
-use crate::solver::{Integrator, Problem, State};
+use crate::solver::{Integrator, Method, Problem, SolveError, State, Stats};
 use step::Scratch;
 
 pub use cells::{FluidField, MAX_CROSSINGS};
@@ -180,6 +180,23 @@ impl Motion {
         self.velocity = state.velocity.into();
         self.next_step = integrator.next_step().unwrap_or(0.0);
         self.carried = integrator.carried_acceleration().map_or([f64::NAN; 3], Into::into);
+    }
+
+    /// This motion `span` later under `problem`, by `template`'s method with the parcel's memory
+    /// (which the result remembers), and what that integration cost; a `span` ≤ 0 (a leg that
+    /// begins at the step's end) leaves the motion as it is, at no cost.
+    // Always inlined: as a call, returning the motion by value cost a cloud of one parcel about
+    // 20 ns per doStep of the default method (`cargo bench --bench one_parcel`, before and after).
+    #[inline(always)]
+    fn advanced(&self, problem: &Problem, template: Integrator, span: f64) -> Result<(Motion, Stats), SolveError> {
+        if span <= 0.0 {
+            return Ok((*self, Stats::default()));
+        }
+        let mut integrator = self.integrator(template);
+        let (state, stats) = integrator.advance(problem, &self.state(), span)?;
+        let mut after = *self;
+        after.remember(&state, &integrator);
+        Ok((after, stats))
     }
 }
 

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::physics::Particle;
 use crate::scene::{CloudDomain, Face, Profile};
 use crate::solver::batch::{self, BatchProblem, BatchState};
-use crate::solver::{FixedStep, Integrator, Method, Scheme, SolveError};
+use crate::solver::{FixedStep, Integrator, Scheme, SolveError};
 
 use super::walls::{self, Fate};
 use super::{
@@ -492,10 +492,8 @@ fn scalar_chunk(
     let mut steps = 0;
     for (j, ((m, before), p)) in new.iter_mut().zip(old).zip(particles).enumerate() {
         let problem = frozen.problem(p);
-        let mut integrator = before.integrator(template);
-        let (state, stats) = integrator.advance(&problem, &before.state(), frozen.h).map_err(|e| (j, e))?;
-        *m = *before;
-        m.remember(&state, &integrator);
+        let (after, stats) = before.advanced(&problem, template, frozen.h).map_err(|e| (j, e))?;
+        *m = after;
         steps += stats.accepted;
     }
     Ok(steps)
@@ -509,6 +507,43 @@ struct CellChunk<'c> {
     weights: &'c [f64],
     /// Real particles per parcel.
     parcel_size: f64,
+}
+
+impl CellChunk<'_> {
+    /// The mass of the real particles parcel `j` of the chunk stands for \[kg\].
+    fn real_mass(&self, j: usize) -> f64 {
+        let p = &self.particles[j];
+        self.parcel_size * self.weights[j] * Particle { radius: p[0], density: p[1] }.mass()
+    }
+}
+
+/// The motion parcel `j` of a chunk ends the step with, from its `passage` through the cells: taken
+/// through the walls from its last leg if it ended outside the domain (its fate pushed to
+/// `fates`), and its last leg's momentum entered in `ledger` with the leg's cell either way.
+fn finish(
+    j: usize,
+    passage: &cells::Passage,
+    (template, h): (Integrator, f64),
+    boundary: Option<Boundary>,
+    ledger: &mut impl FnMut(usize, Leg),
+    fates: &mut Vec<(usize, Fate)>,
+) -> Motion {
+    let cell = passage.cell;
+    match boundary {
+        Some(boundary) if !boundary.domain.contains(passage.end.position) => {
+            let span = (passage.begin, h);
+            let (end, fate) =
+                walls::resolve(passage.start, passage.end, passage.problem, template, span, boundary, &mut |leg| {
+                    ledger(cell, leg)
+                });
+            fates.push((j, fate));
+            end
+        }
+        _ => {
+            ledger(cell, (&passage.start, &passage.end, h - passage.begin));
+            passage.end
+        }
+    }
 }
 
 /// Advances the parcels of one chunk through the cells of `profile` (`cells.rs`), each by its own
@@ -529,25 +564,11 @@ fn cells_chunk(
     taken.resize(profile.cells, [0.0; 3]);
     let mut steps = 0;
     for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
-        let p = &chunk.particles[j];
-        let real = chunk.parcel_size * chunk.weights[j] * Particle { radius: p[0], density: p[1] }.mass();
+        let (p, real) = (&chunk.particles[j], chunk.real_mass(j));
         let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
         let passage = cells::advance(*before, p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
-        *m = passage.end;
         steps += passage.steps;
-        let k = passage.cell;
-        match boundary {
-            Some(boundary) if !boundary.domain.contains(m.position) => {
-                let span = (passage.begin, frozen.h);
-                let (end, fate) =
-                    walls::resolve(passage.start, *m, passage.problem, template, span, boundary, &mut |leg| {
-                        ledger(k, leg)
-                    });
-                *m = end;
-                fates.push((j, fate));
-            }
-            _ => ledger(k, (&passage.start, &passage.end, frozen.h - passage.begin)),
-        }
+        *m = finish(j, &passage, (template, frozen.h), boundary, &mut ledger, fates);
     }
     Ok(steps)
 }
@@ -577,8 +598,7 @@ fn cells_lanes_chunk(
     for (j, before) in old.iter().enumerate() {
         let m = new[j];
         let k = profile.cell_of(before.position[profile.axis]);
-        let p = &chunk.particles[j];
-        let real = chunk.parcel_size * chunk.weights[j] * Particle { radius: p[0], density: p[1] }.mass();
+        let (p, real) = (&chunk.particles[j], chunk.real_mass(j));
         let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
         let crossed = profile.cell_of(m.position[profile.axis]) != k;
         let outside = boundary.is_some_and(|b| !b.domain.contains(m.position));
@@ -591,25 +611,12 @@ fn cells_lanes_chunk(
             let passage =
                 cells::advance(old[j], p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
             steps = steps - each + passage.steps;
-            new[j] = passage.end;
             passage
         } else {
             let problem = frozen.problem_in(p, k);
             cells::Passage { start: old[j], begin: 0.0, problem, end: m, cell: k, steps: each }
         };
-        match boundary {
-            Some(boundary) if !boundary.domain.contains(new[j].position) => {
-                let span = (passage.begin, frozen.h);
-                let cell = passage.cell;
-                let (end, fate) =
-                    walls::resolve(passage.start, new[j], passage.problem, template, span, boundary, &mut |leg| {
-                        ledger(cell, leg)
-                    });
-                new[j] = end;
-                fates.push((j, fate));
-            }
-            _ => ledger(passage.cell, (&passage.start, &new[j], frozen.h - passage.begin)),
-        }
+        new[j] = finish(j, &passage, (template, frozen.h), boundary, &mut ledger, fates);
     }
     Ok(steps)
 }

@@ -6,7 +6,7 @@
 //! order.
 
 use crate::scene::{CloudDomain, Face, WallLaw};
-use crate::solver::{Integrator, Method, Problem};
+use crate::solver::{Integrator, Problem};
 
 use super::{Boundary, Leg, Motion, crossing};
 
@@ -85,13 +85,10 @@ pub(super) fn resolve(
                     at.velocity[c] = 0.0;
                     return (at, Fate::Inside);
                 }
-                let mut integrator = at.integrator(template);
-                let Ok((state, _)) = integrator.advance(&problem, &at.state(), rest) else {
+                let Ok((after, _)) = at.advanced(&problem, template, rest) else {
                     at.velocity[c] = 0.0;
                     return (at, Fate::Inside);
                 };
-                let mut after = at;
-                after.remember(&state, &integrator);
                 if domain.contains(after.position) {
                     ledger((&at, &after, rest));
                     return (after, Fate::Inside);
