@@ -617,6 +617,8 @@ fn model_rows(sizes: &[usize], options: Options) -> Vec<(String, Vec<f64>)> {
     println!("| {:58} | {} |", "", header.join(" | "));
     println!("|{}|{}", "-".repeat(60), sizes.iter().map(|_| format!("{}|", "-".repeat(12))).collect::<String>());
     for full in [false, true] {
+        // Per method, the cells on 1 thread and on all.
+        let mut by_method: Vec<Vec<Vec<f64>>> = Vec::new();
         for method in ["exponential_euler", "exponential_rosenbrock"] {
             let mut per_thread = Vec::new();
             // The instance runs on its own pool, sized by `cloud.threads` (never rayon's global
@@ -636,6 +638,13 @@ fn model_rows(sizes: &[usize], options: Options) -> Vec<(String, Vec<f64>)> {
             let text: Vec<String> = speedup.iter().map(|x| format!("{x:>10.2}")).collect();
             println!("| {:58} | {} |", "  speed-up on all threads", text.join(" | "));
             speedups.push((format!("{}, {method}", if full { "every effect" } else { "drag only" }), speedup));
+            by_method.push(per_thread);
+        }
+        // Issue M's goal: the default method's internal step costs at most 5× exponential Euler's.
+        for (t, name) in [(0, "1 thread".to_string()), (1, format!("{threads} threads"))] {
+            let text: Vec<String> =
+                by_method[1][t].iter().zip(&by_method[0][t]).map(|(d, e)| format!("{:>10.2}", d / e)).collect();
+            println!("| {:58} | {} |", format!("  default / exponential Euler, {name} (goal <= 5)"), text.join(" | "));
         }
     }
     let motion = std::mem::size_of::<particle_drag_fmu::model::cloud::Motion>();

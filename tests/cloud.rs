@@ -32,8 +32,9 @@ fn identical_cloud(method: &str, count: usize) -> String {
 
 #[test]
 fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
-    // 1 and 2 parcels take the few-parcel path (no chunks, no lanes), 5 the chunks and lanes.
-    for (method, count) in METHODS.iter().flat_map(|m| [(*m, 1), (*m, 2), (*m, 5)]) {
+    // 1 and 2 parcels take the few-parcel path (no chunks, no lanes), 5 the chunks and exponential
+    // Euler's lanes, 20 the adaptive lanes too (which take 8 parcels or more).
+    for (method, count) in METHODS.iter().flat_map(|m| [(*m, 1), (*m, 2), (*m, 5), (*m, 20)]) {
         let mut one = instance(&one_particle(method));
         let mut many = instance(&identical_cloud(method, count));
         for i in [&mut one, &mut many] {
@@ -49,12 +50,19 @@ fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
                     vector(&mut many, &format!("particle[{p}].position")),
                     vector(&mut many, &format!("particle[{p}].velocity")),
                 ];
-                // Exponential Euler at a fixed step runs in vector lanes in a cloud of 3 parcels or
-                // more: its math functions differ from libm's by an ulp or so; every other method,
-                // and every method below 3 parcels, runs the one-particle kernel.
-                if method == "exponential_euler" && count >= 3 {
+                // Exponential Euler runs in vector lanes in a cloud of 3 parcels or more, the
+                // exponential Rosenbrock methods in one of 8 or more: their math functions differ
+                // from libm's by an ulp or so (and so, for the adaptive ones, each step size by
+                // rounding); every other method, and every method below those sizes, runs the
+                // one-particle kernel.
+                let bound = match method {
+                    "exponential_euler" if count >= 3 => Some(1e-14),
+                    "exponential_rosenbrock" | "exponential_rosenbrock_43" if count >= 8 => Some(1e-13),
+                    _ => None,
+                };
+                if let Some(bound) = bound {
                     for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
-                        assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}, step {step}: {g} vs {w}");
+                        assert!((g - w).abs() <= bound * w.abs().max(1e-300), "{method}, step {step}: {g} vs {w}");
                     }
                 } else {
                     assert_eq!(got, want, "{method}, {count} parcels, step {step}, parcel {p}");
@@ -62,8 +70,17 @@ fn a_cloud_of_identical_parcels_moves_as_the_one_particle_does() {
             }
             let drag = vector(&mut one, "particle.drag_force");
             let got = vector(&mut many, &format!("particle[{count}].drag_force"));
+            // In the adaptive lanes, a drag component is measured against the drag's largest:
+            // the force is −k·(v − u), and a component whose slip cancels (vₓ ≈ uₓ) keeps the
+            // rounding of v and u.
+            let largest = if count >= 8 && method.starts_with("exponential_rosenbrock") {
+                drag.iter().fold(0.0f64, |m, d| m.max(d.abs()))
+            } else {
+                0.0
+            };
             for (g, w) in got.iter().zip(&drag) {
-                assert!((g - w).abs() <= 1e-14 * w.abs().max(1e-300), "{method}: drag {got:?} vs {drag:?}");
+                let scale = w.abs().max(largest).max(1e-300);
+                assert!((g - w).abs() <= 1e-14 * scale, "{method}: drag {got:?} vs {drag:?}");
             }
         }
         let steps = get_integer(&mut one, "solver.steps");

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::physics::Particle;
 use crate::scene::{CloudDomain, Face, Profile};
 use crate::solver::batch::{self, BatchProblem, BatchState};
-use crate::solver::{FixedStep, Integrator, Scheme, SolveError};
+use crate::solver::{ExponentialRosenbrock, FixedStep, Integrator, Scheme, SolveError};
 
 use super::walls::{self, Fate};
 use super::{
@@ -124,9 +124,11 @@ impl Cloud {
         let (weights, parcel_size) = (&self.weight[..active], self.parcel_size);
         let old = &self.motion[..active];
         let vector_step = match template {
-            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) if active >= LANES_FROM => {
-                Some(step)
+            _ if active < LANES_FROM => None,
+            Integrator::Fixed(FixedStep { scheme: Scheme::ExponentialEuler, step, .. }) => {
+                Some(LaneMethod::Euler(step))
             }
+            Integrator::ExponentialRosenbrock(method) => Some(LaneMethod::Rosenbrock(method)),
             _ => None,
         };
         type Chunk<'c> = (usize, (((&'c mut [Motion], &'c [Motion]), &'c [[f64; 2]]), &'c mut ChunkBuffers));
@@ -140,14 +142,18 @@ impl Cloud {
                 let weights = &weights[offset..offset + old.len()];
                 let chunk = CellChunk { particles, weights, parcel_size };
                 let method = (profile, template);
+                // (The adaptive lanes take a uniform fluid only, so far: through the cells, each
+                // parcel's steps are its own.)
                 return match vector_step {
-                    Some(step) => cells_lanes_chunk((old, new), &chunk, &frozen, method, step, boundary, buffers),
-                    None => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
+                    Some(LaneMethod::Euler(step)) => {
+                        cells_lanes_chunk((old, new), &chunk, &frozen, method, step, boundary, buffers)
+                    }
+                    _ => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
                 }
                 .map_err(|(j, e)| (offset + j, e));
             }
             let steps = match vector_step {
-                Some(step) => lanes_chunk((old, new), particles, (&frozen, None), step, &mut buffers.lanes),
+                Some(method) => lanes_chunk((old, new), particles, (&frozen, None), method, &mut buffers.lanes),
                 None => scalar_chunk(old, new, particles, &frozen, template),
             }
             .map_err(|(j, e)| (offset + j, e))?;
@@ -166,10 +172,12 @@ impl Cloud {
         };
         let chunks = active.div_ceil(CHUNK);
         if scratch.chunk_buffers.len() < chunks {
-            // (Each chunk's fates hold up to its CHUNK parcels from the start.)
-            scratch
-                .chunk_buffers
-                .resize_with(chunks, || ChunkBuffers { fates: Vec::with_capacity(CHUNK), ..Default::default() });
+            // (Each chunk's fates and lane buffers hold up to its CHUNK parcels from the start.)
+            scratch.chunk_buffers.resize_with(chunks, || ChunkBuffers {
+                fates: Vec::with_capacity(CHUNK),
+                lanes: batch::Buffers::for_batches_of(CHUNK),
+                ..Default::default()
+            });
         }
         let new = &mut scratch.next[..active];
         let buffers = &mut scratch.chunk_buffers[..chunks];
@@ -592,7 +600,7 @@ fn cells_lanes_chunk(
     by_cell.clear();
     by_cell.extend(old.iter().enumerate().map(|(j, m)| (profile.cell_of(m.position[profile.axis]), j)));
     by_cell.sort_unstable();
-    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), step, lanes)?;
+    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), LaneMethod::Euler(step), lanes)?;
     // Every lane takes the same number of steps.
     let each = steps / old.len().max(1) as u64;
     for (j, before) in old.iter().enumerate() {
@@ -628,14 +636,24 @@ pub(super) fn add(a: &mut [f64; 3], b: [f64; 3]) {
     }
 }
 
-/// Exponential Euler at internal step `step` over one chunk in the fluid of `cell` (0 for a
-/// uniform one), across the parcels in vector lanes ([`batch::exponential_euler`]): the same
-/// steps as [`scalar_chunk`], to 1e-14 of the terms each result is summed from.
+/// A method the vector lanes run.
+#[derive(Clone, Copy, Debug)]
+enum LaneMethod {
+    /// Exponential Euler at this internal step ([`batch::exponential_euler`]).
+    Euler(Option<f64>),
+    /// An error-controlled exponential Rosenbrock method, each parcel with its own steps
+    /// ([`batch::exponential_rosenbrock_in`]).
+    Rosenbrock(ExponentialRosenbrock),
+}
+
+/// `method` over one chunk in the fluid of `cell` (0 for a uniform one), across the parcels in
+/// vector lanes: the same steps as [`scalar_chunk`], to 1e-13 of the terms each result is
+/// summed from (exponential Euler: 1e-14).
 fn lanes_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     particles: &[[f64; 2]],
     (frozen, by_cell): (&Frozen, Option<&[(usize, usize)]>),
-    step: Option<f64>,
+    method: LaneMethod,
     buffers: &mut batch::Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
@@ -646,6 +664,7 @@ fn lanes_chunk(
     let mut coefficients = [[0.0; CHUNK]; 6];
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
+    let mut next_step = [0.0; CHUNK];
     for i in 0..n {
         let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
         let problem = frozen.problem_in(p, cell(i));
@@ -657,6 +676,7 @@ fn lanes_chunk(
             position[c][i] = m.position[c];
             velocity[c][i] = m.velocity[c];
         }
+        next_step[i] = m.next_step;
     }
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
     let [px, py, pz] = &mut position;
@@ -681,9 +701,15 @@ fn lanes_chunk(
             position: [&mut px[lanes.clone()], &mut py[lanes.clone()], &mut pz[lanes.clone()]],
             velocity: [&mut vx[lanes.clone()], &mut vy[lanes.clone()], &mut vz[lanes.clone()]],
         };
-        let done = batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)
-            .map_err(|(i, e)| (parcel(start + i), e))?;
-        steps += done * (end - start) as u64;
+        let done = match method {
+            LaneMethod::Euler(step) => batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)
+                .map(|each| each * (end - start) as u64),
+            LaneMethod::Rosenbrock(method) => {
+                let next = &mut next_step[lanes.clone()];
+                batch::exponential_rosenbrock_in(&problem, state, next, &method, frozen.h, buffers)
+            }
+        };
+        steps += done.map_err(|(i, e)| (parcel(start + i), e))?;
         start = end;
     }
     for i in 0..n {
@@ -691,6 +717,7 @@ fn lanes_chunk(
         new[j] = Motion {
             position: [position[0][i], position[1][i], position[2][i]],
             velocity: [velocity[0][i], velocity[1][i], velocity[2][i]],
+            next_step: next_step[i],
             ..old[j]
         };
     }

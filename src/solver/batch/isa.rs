@@ -2,9 +2,6 @@
 //! time. All the `unsafe` of the dispatch is here: calling a `#[target_feature]` variant is sound
 //! only on a CPU that has the features, which [`Isa::available`] checks first.
 
-use super::BatchState;
-use super::kernel::{Law, Pass, vector_pass};
-
 /// The compiled variants of the kernel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Isa {
@@ -62,29 +59,44 @@ pub(super) fn detected() -> Isa {
     })
 }
 
-/// Runs the vector pass of law `L` with the variant `isa`.
-pub(super) fn run<L: Law>(
-    isa: Isa,
-    pass: &Pass,
-    state: &mut BatchState,
-    backup: &mut Vec<f64>,
-    fallback: &mut Vec<usize>,
-) {
+/// A computation compiled once per variant: its `run` is always inlined, so each variant's
+/// wrapper below compiles it whole with that variant's target features.
+pub(super) trait Kernel {
+    /// Does the work.
+    fn run(&mut self);
+}
+
+/// Runs `kernel` with the variant `isa`.
+pub(super) fn run<K: Kernel>(isa: Isa, kernel: &mut K) {
     assert!(isa.available(), "{} is not available on this machine", isa.name());
     match isa {
-        Isa::Baseline => vector_pass_baseline::<L>(pass, state, backup, fallback),
+        Isa::Baseline => kernel.run(),
         // SAFETY: the machine has the variant's target features (checked above).
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx2 => unsafe { vector_pass_avx2::<L>(pass, state, backup, fallback) },
+        Isa::Avx2 => unsafe { run_avx2(kernel) },
         // SAFETY: as above.
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx512 => unsafe { vector_pass_avx512::<L>(pass, state, backup, fallback) },
+        Isa::Avx512 => unsafe { run_avx512(kernel) },
     }
 }
 
-/// The variant for whatever the crate is compiled for.
-fn vector_pass_baseline<L: Law>(pass: &Pass, state: &mut BatchState, backup: &mut Vec<f64>, fallback: &mut Vec<usize>) {
-    vector_pass::<L>(pass, state, backup, fallback);
+/// [`run`] without an AVX-512 variant (an AVX-512 machine runs the AVX2 one): for a kernel so
+/// large that a third variant would cost more compile time than the wider vectors gain.
+pub(super) fn run_narrow<K: Kernel>(isa: Isa, kernel: &mut K) {
+    assert!(isa.available(), "{} is not available on this machine", isa.name());
+    match isa {
+        Isa::Baseline => kernel.run(),
+        // SAFETY: the machine has the variant's target features (checked above; AVX-512 F
+        // machines have AVX2 and FMA, which `Isa::available` checks for Avx2, not Avx512).
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { run_avx2(kernel) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => {
+            assert!(Isa::Avx2.available(), "an AVX-512 machine without AVX2");
+            // SAFETY: checked just above.
+            unsafe { run_avx2(kernel) }
+        }
+    }
 }
 
 /// # Safety
@@ -92,13 +104,8 @@ fn vector_pass_baseline<L: Law>(pass: &Pass, state: &mut BatchState, backup: &mu
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn vector_pass_avx2<L: Law>(
-    pass: &Pass,
-    state: &mut BatchState,
-    backup: &mut Vec<f64>,
-    fallback: &mut Vec<usize>,
-) {
-    vector_pass::<L>(pass, state, backup, fallback);
+unsafe fn run_avx2<K: Kernel>(kernel: &mut K) {
+    kernel.run();
 }
 
 /// # Safety
@@ -106,11 +113,6 @@ unsafe fn vector_pass_avx2<L: Law>(
 /// The CPU must support AVX-512 F, DQ and VL.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl")]
-unsafe fn vector_pass_avx512<L: Law>(
-    pass: &Pass,
-    state: &mut BatchState,
-    backup: &mut Vec<f64>,
-    fallback: &mut Vec<usize>,
-) {
-    vector_pass::<L>(pass, state, backup, fallback);
+unsafe fn run_avx512<K: Kernel>(kernel: &mut K) {
+    kernel.run();
 }

@@ -4,6 +4,7 @@
 use super::super::NEGLIGIBLE_SLIP;
 use super::super::lanes::{self, Lanes};
 use super::super::phi::{PHI5_SERIES, SERIES_LIMIT};
+use super::isa::Kernel;
 use super::{BatchProblem, BatchState, Steps};
 use crate::physics::drag::{CAP_REYNOLDS, CAPPED_CD, SN_COEFFICIENT, SN_EXPONENT};
 
@@ -23,7 +24,36 @@ pub(super) const WIDTH: usize = 32;
 const TAIL: usize = 8;
 
 /// One value per lane of a group of `W` particles.
-type Tile<const W: usize> = [f64; W];
+pub(super) type Tile<const W: usize> = [f64; W];
+
+/// [`vector_pass`] of law `L` as a [`Kernel`], for the instruction-set dispatch.
+pub(super) struct EulerPass<'k, 'p, 'a, 's, L> {
+    pass: &'k Pass<'p, 'a>,
+    state: &'k mut BatchState<'s>,
+    backup: &'k mut Vec<f64>,
+    fallback: &'k mut Vec<usize>,
+    law: std::marker::PhantomData<L>,
+}
+
+impl<'k, 'p, 'a, 's, L: Law> EulerPass<'k, 'p, 'a, 's, L> {
+    /// The pass of `pass` over `state`, with the start states to `backup` and the lanes it cannot
+    /// vouch for to `fallback`.
+    pub(super) fn new(
+        pass: &'k Pass<'p, 'a>,
+        state: &'k mut BatchState<'s>,
+        backup: &'k mut Vec<f64>,
+        fallback: &'k mut Vec<usize>,
+    ) -> Self {
+        EulerPass { pass, state, backup, fallback, law: std::marker::PhantomData }
+    }
+}
+
+impl<L: Law> Kernel for EulerPass<'_, '_, '_, '_, L> {
+    #[inline(always)]
+    fn run(&mut self) {
+        vector_pass::<L>(self.pass, self.state, self.backup, self.fallback);
+    }
+}
 
 /// Advances every group of [`WIDTH`] particles (the last group [`TAIL`] wide when that is
 /// enough, and padded) over the whole interval, writes the start states to `backup` (group by
@@ -97,6 +127,17 @@ fn group<L: Law, const W: usize>(
     if suspect.contains(&true) {
         fallback.extend((0..len).filter(|&l| suspect[l]).map(|l| base + l));
     }
+}
+
+/// `[f(0), …, f(W − 1)]`, as a plain loop: `std::array::from_fn` is not always inlined, and a call
+/// out of a variant's code runs without its target features.
+#[inline(always)]
+pub(super) fn tile<const W: usize>(f: impl Fn(usize) -> f64) -> Tile<W> {
+    let mut out = [0.0; W];
+    for (l, x) in out.iter_mut().enumerate() {
+        *x = f(l);
+    }
+    out
 }
 
 /// Lanes `base..base + len` of `slice`, padded with zeros.
@@ -217,7 +258,7 @@ fn step_lanes<L: Law, const W: usize>(
 /// The larger of `a` and `b`, `a` on ties and when either is NaN (a select, where `f64::max`
 /// would add NaN handling; the slip of a NaN lane is suspect anyway).
 #[inline(always)]
-fn max(a: f64, b: f64) -> f64 {
+pub(super) fn max(a: f64, b: f64) -> f64 {
     if b > a { b } else { a }
 }
 
@@ -226,7 +267,24 @@ fn max(a: f64, b: f64) -> f64 {
 /// |z| < [`SERIES_LIMIT`].
 #[inline(always)]
 pub(super) fn phi_1_2<const W: usize>(z: &Tile<W>, small: &[bool; W]) -> (Tile<W>, Tile<W>) {
-    let (mut phi1, mut phi2) = ([0.0; W], [0.0; W]);
+    // (LLVM drops the higher φ's work, which nothing here reads.)
+    let [phi1, phi2, ..] = phi_1_to_5(z, small);
+    (phi1, phi2)
+}
+
+/// [φ₁(z), …, φ₅(z)] of each lane as [`super::phi::phi_1_to_5`] computes them, but for
+/// `expm1`; `small` is |z| < [`SERIES_LIMIT`].
+#[inline(always)]
+pub(super) fn phi_1_to_5<const W: usize>(z: &Tile<W>, small: &[bool; W]) -> [Tile<W>; 5] {
+    let expm1 = if small.contains(&false) { tile(|l| lanes::expm1(Lanes([z[l]])).0[0]) } else { [0.0; W] };
+    phi_1_to_5_with(z, small, &expm1)
+}
+
+/// [`phi_1_to_5`] given e^z − 1 of every lane that is not `small` (`expm1`; the others' values
+/// are not read), for a caller that has it from elsewhere.
+#[inline(always)]
+pub(super) fn phi_1_to_5_with<const W: usize>(z: &Tile<W>, small: &[bool; W], expm1: &Tile<W>) -> [Tile<W>; 5] {
+    let mut phi = [[0.0; W]; 5];
     // Each branch is skipped for the whole group when no lane needs it.
     if small.contains(&true) {
         // The scalar code sums 17 terms for |z| ≥ 0.25, 11 for |z| ≥ 0.0625 and 8 below, all
@@ -236,7 +294,7 @@ pub(super) fn phi_1_2<const W: usize>(z: &Tile<W>, small: &[bool; W]) -> (Tile<W
         // scalar sum to the bit. The lanes are the inner loop, side by side, since each
         // Horner chain is serial; leading terms no lane needs are skipped for the group.
         let mut p5 = [0.0; W];
-        let magnitude: Tile<W> = std::array::from_fn(|l| z[l].abs());
+        let magnitude: Tile<W> = tile(|l| z[l].abs());
         let restart_below = |p5: &mut Tile<W>, limit: f64| {
             for l in 0..W {
                 p5[l] = if magnitude[l] >= limit { p5[l] } else { 0.0 };
@@ -254,19 +312,27 @@ pub(super) fn phi_1_2<const W: usize>(z: &Tile<W>, small: &[bool; W]) -> (Tile<W
         for l in 0..W {
             let p4 = 1.0 / 24.0 + z[l] * p5[l];
             let p3 = 1.0 / 6.0 + z[l] * p4;
-            phi2[l] = 0.5 + z[l] * p3;
-            phi1[l] = 1.0 + z[l] * phi2[l];
+            let p2 = 0.5 + z[l] * p3;
+            phi[0][l] = 1.0 + z[l] * p2;
+            phi[1][l] = p2;
+            phi[2][l] = p3;
+            phi[3][l] = p4;
+            phi[4][l] = p5[l];
         }
     }
     if small.contains(&false) {
         for l in 0..W {
-            let q1 = lanes::expm1(Lanes([z[l]])).0[0] / z[l];
+            let q1 = expm1[l] / z[l];
             let q2 = (q1 - 1.0) / z[l];
-            phi1[l] = if small[l] { phi1[l] } else { q1 };
-            phi2[l] = if small[l] { phi2[l] } else { q2 };
+            let q3 = (q2 - 0.5) / z[l];
+            let q4 = (q3 - 1.0 / 6.0) / z[l];
+            let q5 = (q4 - 1.0 / 24.0) / z[l];
+            for (phi, q) in phi.iter_mut().zip([q1, q2, q3, q4, q5]) {
+                phi[l] = if small[l] { phi[l] } else { q };
+            }
         }
     }
-    (phi1, phi2)
+    phi
 }
 
 /// `p = p·z + c` for the coefficients `PHI5_SERIES[FROM..TO]`, highest first, in every lane.
@@ -288,6 +354,10 @@ fn horner<const FROM: usize, const TO: usize, const W: usize>(p: &mut Tile<W>, z
 pub(super) trait Law {
     /// q(Re) of every lane of `reynolds`.
     fn correction<const W: usize>(reynolds: &Tile<W>) -> Tile<W>;
+
+    /// The anisotropy α = d ln k / d ln |w| of every lane, from its Re and q(Re), as
+    /// [`crate::physics::DragLaw::anisotropy`] gives it.
+    fn anisotropy<const W: usize>(reynolds: &Tile<W>, correction: &Tile<W>) -> Tile<W>;
 }
 
 /// [`DragLaw::SchillerNaumann`].
@@ -313,6 +383,11 @@ impl Law for SchillerNaumann {
         }
         q
     }
+
+    #[inline(always)]
+    fn anisotropy<const W: usize>(_: &Tile<W>, q: &Tile<W>) -> Tile<W> {
+        tile(|l| SN_EXPONENT * q[l] / (1.0 + q[l]))
+    }
 }
 
 impl Law for Stokes {
@@ -320,15 +395,34 @@ impl Law for Stokes {
     fn correction<const W: usize>(_: &Tile<W>) -> Tile<W> {
         [0.0; W]
     }
+
+    #[inline(always)]
+    fn anisotropy<const W: usize>(_: &Tile<W>, _: &Tile<W>) -> Tile<W> {
+        [0.0; W]
+    }
+}
+
+impl Capped {
+    /// q(Re) of the capped law from Schiller–Naumann's `uncapped` q(Re), per lane.
+    #[inline(always)]
+    pub(super) fn cap<const W: usize>(reynolds: &Tile<W>, uncapped: &Tile<W>) -> Tile<W> {
+        tile(|l| {
+            let re = reynolds[l];
+            if re > CAP_REYNOLDS { CAPPED_CD / 24.0 * re - 1.0 } else { uncapped[l] }
+        })
+    }
 }
 
 impl Law for Capped {
     #[inline(always)]
     fn correction<const W: usize>(reynolds: &Tile<W>) -> Tile<W> {
-        let uncapped = SchillerNaumann::correction(reynolds);
-        std::array::from_fn(|l| {
-            let re = reynolds[l];
-            if re > CAP_REYNOLDS { CAPPED_CD / 24.0 * re - 1.0 } else { uncapped[l] }
-        })
+        Capped::cap(reynolds, &SchillerNaumann::correction(reynolds))
+    }
+
+    #[inline(always)]
+    fn anisotropy<const W: usize>(reynolds: &Tile<W>, q: &Tile<W>) -> Tile<W> {
+        // k ∝ Re above the cap: the force grows with |w|².
+        let below = SchillerNaumann::anisotropy(reynolds, q);
+        tile(|l| if reynolds[l] > CAP_REYNOLDS { 1.0 } else { below[l] })
     }
 }

@@ -22,12 +22,13 @@
 
 mod isa;
 mod kernel;
+mod rosenbrock;
 
 use super::adaptive::MAX_STEPS;
-use super::{FixedStep, Method, Problem, Scheme, SolveError, State};
+use super::{ExponentialRosenbrock, FixedStep, Method, Problem, Scheme, SolveError, State};
 use crate::physics::{DragLaw, DragModel, Vec3};
-use isa::{Isa, detected, run};
-use kernel::{Capped, Pass, SchillerNaumann, Stokes, WIDTH};
+use isa::{Isa, detected, run, run_narrow};
+use kernel::{Capped, EulerPass, Pass, SchillerNaumann, Stokes, WIDTH};
 
 /// The per-particle constants of one communication step, structure of arrays; every slice has the
 /// batch length.
@@ -100,6 +101,15 @@ pub struct Buffers {
     fallback: Vec<usize>,
 }
 
+impl Buffers {
+    /// Buffers that hold a batch of up to `n` particles without growing: a fed cloud's chunk
+    /// grows from step to step, and a step must not allocate.
+    pub fn for_batches_of(n: usize) -> Self {
+        // Seven per particle: a start state and, for the adaptive kernel, its next step.
+        Buffers { backup: Vec::with_capacity(7 * n), fallback: Vec::with_capacity(n) }
+    }
+}
+
 /// The instruction set the kernel dispatches to on this machine: `"avx512"`, `"avx2"` or
 /// `"x86-64 baseline"`, or the architecture's name elsewhere.
 pub fn instruction_set() -> &'static str {
@@ -115,21 +125,7 @@ fn exponential_euler_on(
     step: Option<f64>,
     buffers: &mut Buffers,
 ) -> Result<u64, (usize, SolveError)> {
-    let n = problem.stokes_coefficient.len();
-    let lengths = [
-        problem.reynolds_per_speed.len(),
-        problem.inverse_mass.len(),
-        problem.forcing[0].len(),
-        problem.forcing[1].len(),
-        problem.forcing[2].len(),
-        state.position[0].len(),
-        state.position[1].len(),
-        state.position[2].len(),
-        state.velocity[0].len(),
-        state.velocity[1].len(),
-        state.velocity[2].len(),
-    ];
-    assert!(lengths.iter().all(|&l| l == n), "batch slices of different lengths: {n} and {lengths:?}");
+    let n = batch_length(problem, &state, &[]);
     let steps = match count_steps(interval, step) {
         Ok(0) => return Ok(0),
         Ok(steps) => steps,
@@ -150,9 +146,11 @@ fn exponential_euler_on(
     fallback.clear();
     let pass = Pass { problem, interval, step };
     match problem.law {
-        DragLaw::SchillerNaumann => run::<SchillerNaumann>(isa, &pass, &mut state, backup, fallback),
-        DragLaw::Stokes => run::<Stokes>(isa, &pass, &mut state, backup, fallback),
-        DragLaw::SchillerNaumannCapped => run::<Capped>(isa, &pass, &mut state, backup, fallback),
+        DragLaw::SchillerNaumann => {
+            run(isa, &mut EulerPass::<SchillerNaumann>::new(&pass, &mut state, backup, fallback))
+        }
+        DragLaw::Stokes => run(isa, &mut EulerPass::<Stokes>::new(&pass, &mut state, backup, fallback)),
+        DragLaw::SchillerNaumannCapped => run(isa, &mut EulerPass::<Capped>::new(&pass, &mut state, backup, fallback)),
     }
     let mut result = Ok(steps);
     for &i in fallback.iter() {
@@ -166,6 +164,108 @@ fn exponential_euler_on(
         }
     }
     result
+}
+
+/// The length of the batch, after checking that every slice of `problem` and `state` and
+/// every one of `more` has it.
+fn batch_length(problem: &BatchProblem, state: &BatchState, more: &[usize]) -> usize {
+    let n = problem.stokes_coefficient.len();
+    // Without a Vec: a step of a cloud allocates nothing (tests/allocations.rs).
+    let lengths = || {
+        let constants = [problem.reynolds_per_speed, problem.inverse_mass].into_iter().chain(problem.forcing);
+        let states = state.position.iter().chain(&state.velocity).map(|s| s.len());
+        constants.map(<[f64]>::len).chain(states).chain(more.iter().copied())
+    };
+    assert!(
+        lengths().all(|l| l == n),
+        "batch slices of different lengths: {n} and {:?}",
+        lengths().collect::<Vec<_>>()
+    );
+    n
+}
+
+/// Advances every particle over `interval` with the error-controlled exponential Rosenbrock
+/// method of `method` (its scheme, tolerance and controller), vectorised across particles with
+/// each particle's own step size: what [`ExponentialRosenbrock`]'s `advance` gives each one, to
+/// rounding (see `rosenbrock`'s module documentation). `next_step` holds each particle's step
+/// to try first (0: none yet, the scalar driver's first guess), and on return the one to try
+/// next time, as `method.next_step` would; `method.next_step` itself is not used. A batch of
+/// fewer than half a group of lanes (8 particles) runs the scalar method, to the bit.
+///
+/// Returns the accepted internal steps of all particles together. On an error, returns the
+/// lowest index of a particle whose scalar integration fails, with that error, and leaves every
+/// particle's state and next step as they were.
+///
+/// # Panics
+///
+/// If the slices of `problem` and `state` and `next_step` do not all have the same length.
+pub fn exponential_rosenbrock_in(
+    problem: &BatchProblem,
+    state: BatchState,
+    next_step: &mut [f64],
+    method: &ExponentialRosenbrock,
+    interval: f64,
+    buffers: &mut Buffers,
+) -> Result<u64, (usize, SolveError)> {
+    exponential_rosenbrock_on(detected(), problem, state, next_step, method, interval, buffers)
+}
+
+/// [`exponential_rosenbrock_in`] with the variant `isa`, which this machine must support.
+fn exponential_rosenbrock_on(
+    isa: Isa,
+    problem: &BatchProblem,
+    mut state: BatchState,
+    next_step: &mut [f64],
+    method: &ExponentialRosenbrock,
+    interval: f64,
+    buffers: &mut Buffers,
+) -> Result<u64, (usize, SolveError)> {
+    let n = batch_length(problem, &state, &[next_step.len()]);
+    let Buffers { backup, fallback } = buffers;
+    // Every start state and next step, component by component, to put back on an error.
+    backup.clear();
+    for slice in state.position.iter().chain(&state.velocity) {
+        backup.extend_from_slice(slice);
+    }
+    backup.extend_from_slice(next_step);
+    fallback.clear();
+    let mut accepted = 0;
+    if interval > 0.0 && interval.is_finite() && n >= rosenbrock::FEWEST {
+        let settings = rosenbrock::Settings {
+            scheme: method.scheme,
+            tolerance: method.tolerance,
+            controller: method.controller,
+            interval,
+        };
+        let mut pass =
+            rosenbrock::RosenbrockPass { problem, state: &mut state, next_step, settings, fallback, accepted: 0 };
+        run_narrow(isa, &mut pass);
+        accepted = pass.accepted;
+    } else {
+        // Nothing for the lanes: too few particles to fill them (the scalar method's bits), or an
+        // interval whose outcome the scalar method says.
+        fallback.extend(0..n);
+    }
+    fallback.sort_unstable();
+    for &i in fallback.iter() {
+        let mut scalar = *method;
+        scalar.next_step = (next_step[i] > 0.0).then_some(next_step[i]);
+        match scalar.advance(&scalar_problem(problem, i), &load_state(&state, i), interval) {
+            Ok((end, stats)) => {
+                store_particle(&mut state, i, &end);
+                next_step[i] = scalar.next_step.unwrap_or(0.0);
+                accepted += stats.accepted;
+            }
+            Err(error) => {
+                let slices = state.position.iter_mut().chain(state.velocity.iter_mut()).map(|s| &mut **s);
+                for (slice, start) in slices.chain([next_step]).zip(backup.chunks(n)) {
+                    slice.copy_from_slice(start);
+                }
+                return Err((i, error));
+            }
+        }
+    }
+    Ok(accepted)
 }
 
 /// The internal steps (s, h) of one interval, as [`FixedStep::advance`] takes them without
@@ -272,5 +372,7 @@ fn restore(state: &mut BatchState, backup: &[f64]) {
     }
 }
 
+#[cfg(test)]
+mod rosenbrock_tests;
 #[cfg(test)]
 mod tests;

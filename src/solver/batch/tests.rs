@@ -8,40 +8,40 @@ use crate::solver::phi::{SERIES_LIMIT, phi_1_to_5};
 
 /// A small deterministic generator (PCG-style LCG, top bits), so the tests need no crate
 /// and draw the same particles on every run.
-struct Lcg(u64);
+pub(super) struct Lcg(pub(super) u64);
 
 impl Lcg {
-    fn uniform(&mut self) -> f64 {
+    pub(super) fn uniform(&mut self) -> f64 {
         self.0 = self.0.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
-    fn between(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(super) fn between(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.uniform()
     }
-    fn log_between(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(super) fn log_between(&mut self, lo: f64, hi: f64) -> f64 {
         (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
     }
-    fn vector(&mut self, scale: f64) -> Vec3 {
+    pub(super) fn vector(&mut self, scale: f64) -> Vec3 {
         Vec3::new(self.between(-scale, scale), self.between(-scale, scale), self.between(-scale, scale))
     }
 }
 
 /// A cloud in structure-of-arrays form, with its scalar problems.
 #[derive(Clone)]
-struct Cloud {
-    law: DragLaw,
-    stokes_coefficient: Vec<f64>,
-    reynolds_per_speed: Vec<f64>,
-    inverse_mass: Vec<f64>,
-    forcing: [Vec<f64>; 3],
-    fluid_velocity: [f64; 3],
-    fluid_acceleration: [f64; 3],
-    position: [Vec<f64>; 3],
-    velocity: [Vec<f64>; 3],
+pub(super) struct Cloud {
+    pub(super) law: DragLaw,
+    pub(super) stokes_coefficient: Vec<f64>,
+    pub(super) reynolds_per_speed: Vec<f64>,
+    pub(super) inverse_mass: Vec<f64>,
+    pub(super) forcing: [Vec<f64>; 3],
+    pub(super) fluid_velocity: [f64; 3],
+    pub(super) fluid_acceleration: [f64; 3],
+    pub(super) position: [Vec<f64>; 3],
+    pub(super) velocity: [Vec<f64>; 3],
 }
 
 impl Cloud {
-    fn new(law: DragLaw, fluid_velocity: Vec3, fluid_acceleration: Vec3) -> Self {
+    pub(super) fn new(law: DragLaw, fluid_velocity: Vec3, fluid_acceleration: Vec3) -> Self {
         Cloud {
             law,
             stokes_coefficient: vec![],
@@ -55,7 +55,7 @@ impl Cloud {
         }
     }
 
-    fn push(&mut self, problem: &Problem, state: &State) {
+    pub(super) fn push(&mut self, problem: &Problem, state: &State) {
         assert_eq!(problem.fluid_velocity, Vec3::from(self.fluid_velocity));
         self.stokes_coefficient.push(problem.drag.stokes_coefficient);
         self.reynolds_per_speed.push(problem.drag.reynolds_per_speed);
@@ -67,22 +67,22 @@ impl Cloud {
         }
     }
 
-    fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.inverse_mass.len()
     }
 
-    fn problem(&self, i: usize) -> Problem {
+    pub(super) fn problem(&self, i: usize) -> Problem {
         scalar_problem(&self.batch_problem(), i)
     }
 
-    fn state(&self, i: usize) -> State {
+    pub(super) fn state(&self, i: usize) -> State {
         State {
             position: Vec3::new(self.position[0][i], self.position[1][i], self.position[2][i]),
             velocity: Vec3::new(self.velocity[0][i], self.velocity[1][i], self.velocity[2][i]),
         }
     }
 
-    fn batch_problem(&self) -> BatchProblem<'_> {
+    pub(super) fn batch_problem(&self) -> BatchProblem<'_> {
         BatchProblem {
             law: self.law,
             stokes_coefficient: &self.stokes_coefficient,
@@ -105,25 +105,25 @@ impl Cloud {
     }
 
     /// Every value of the state, to compare bit for bit.
-    fn bits(&self) -> Vec<u64> {
+    pub(super) fn bits(&self) -> Vec<u64> {
         self.position.iter().chain(&self.velocity).flatten().map(|x| x.to_bits()).collect()
     }
 }
 
-const GRAVITY: Vec3 = Vec3::new(0.0, 0.0, -9.80665);
+pub(super) const GRAVITY: Vec3 = Vec3::new(0.0, 0.0, -9.80665);
 
-fn air() -> Fluid {
+pub(super) fn air() -> Fluid {
     Fluid { velocity: Vec3::new(0.3, -0.2, 0.4), density: 1.2, viscosity: 1.8e-5 }
 }
 
-fn water() -> Fluid {
+pub(super) fn water() -> Fluid {
     Fluid { velocity: Vec3::new(0.05, 0.02, -0.03), density: 998.0, viscosity: 1e-3 }
 }
 
 /// `n` random particles in `fluid` (radius log-uniform 0.1 µm to 2 mm, density log-uniform
 /// 1 to 8000 kg/m³, so sand, droplets and bubbles), under drag, gravity and buoyancy in a
 /// fluid that accelerates at `a_f`, with random positions and slips up to `slip` m/s.
-fn random_cloud(rng: &mut Lcg, law: DragLaw, fluid: &Fluid, a_f: Vec3, n: usize, slip: f64) -> Cloud {
+pub(super) fn random_cloud(rng: &mut Lcg, law: DragLaw, fluid: &Fluid, a_f: Vec3, n: usize, slip: f64) -> Cloud {
     let forces = Forces { drag: law, gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
     let mut cloud = Cloud::new(law, fluid.velocity, a_f);
     for _ in 0..n {
@@ -137,7 +137,7 @@ fn random_cloud(rng: &mut Lcg, law: DragLaw, fluid: &Fluid, a_f: Vec3, n: usize,
 
 /// |a − b| relative to the larger of the two: 0 only when both are equal (so a component the
 /// scalar method leaves at exactly 0 must be exactly 0 here too).
-fn relative(a: f64, b: f64) -> f64 {
+pub(super) fn relative(a: f64, b: f64) -> f64 {
     if a == b { 0.0 } else { (a - b).abs() / a.abs().max(b.abs()) }
 }
 
@@ -146,7 +146,7 @@ fn relative(a: f64, b: f64) -> f64 {
 /// A variant this machine lacks is skipped, and said so on the test's output (`cargo test --
 /// --nocapture` shows it), so that a run on an older machine does not pass for one that checked
 /// every variant.
-fn variants() -> Vec<Isa> {
+pub(super) fn variants() -> Vec<Isa> {
     let mut all = vec![Isa::Baseline];
     #[cfg(target_arch = "x86_64")]
     all.extend([Isa::Avx2, Isa::Avx512]);
@@ -159,15 +159,15 @@ fn variants() -> Vec<Isa> {
 
 /// The largest difference between the batch kernel and the scalar method.
 #[derive(Default)]
-struct Difference {
+pub(super) struct Difference {
     /// |a − b|/max(|a|, |b|) per component.
-    strict: f64,
+    pub(super) strict: f64,
     /// |a − b| relative to the scale of the sum that gives the component (see
     /// [`largest_difference`]).
-    scaled: f64,
+    pub(super) scaled: f64,
     /// Where each was seen.
-    strict_at: String,
-    scaled_at: String,
+    pub(super) strict_at: String,
+    pub(super) scaled_at: String,
 }
 
 /// Runs `cloud` over `intervals` communication steps with the batch kernel and, particle by
@@ -182,17 +182,34 @@ struct Difference {
 /// results, the slip at the start of the interval and the fluid velocity (∞-norms), and a
 /// position's is the largest magnitude the scalar method's component had so far.
 fn largest_difference(cloud: &Cloud, intervals: usize, interval: f64, step: Option<f64>) -> Difference {
+    let steps = std::cell::Cell::new(0);
+    let batch = |batch: &mut Cloud| steps.set(batch.advance(detected(), interval, step).expect("the batch integrates"));
+    let scalar = |i: usize, state: &State| {
+        let mut method = FixedStep::new(Scheme::ExponentialEuler, step);
+        let (end, stats) = method.advance(&cloud.problem(i), state, interval).expect("the scalar integrates");
+        assert_eq!(stats.accepted, steps.get());
+        end
+    };
+    largest_difference_by(cloud, intervals, batch, scalar)
+}
+
+/// [`largest_difference`] of the batch advanced by `batch` and each particle `i` by
+/// `scalar(i, state)`, once per interval.
+pub(super) fn largest_difference_by(
+    cloud: &Cloud,
+    intervals: usize,
+    mut batch_advance: impl FnMut(&mut Cloud),
+    mut scalar_advance: impl FnMut(usize, &State) -> State,
+) -> Difference {
     let mut batch = cloud.clone();
     let mut scalar: Vec<State> = (0..cloud.len()).map(|i| cloud.state(i)).collect();
     let mut reach: Vec<Vec3> = scalar.iter().map(|s| s.position.abs()).collect();
     let fluid = Vec3::from(cloud.fluid_velocity);
     let mut worst = Difference::default();
     for k in 0..intervals {
-        let steps = batch.advance(detected(), interval, step).expect("the batch integrates");
+        batch_advance(&mut batch);
         for (i, state) in scalar.iter_mut().enumerate() {
-            let mut method = FixedStep::new(Scheme::ExponentialEuler, step);
-            let (end, stats) = method.advance(&cloud.problem(i), state, interval).expect("the scalar integrates");
-            assert_eq!(stats.accepted, steps);
+            let end = scalar_advance(i, state);
             let slip = (state.velocity - fluid).amax().max(fluid.amax());
             *state = end;
             reach[i] = reach[i].sup(&end.position.abs());

@@ -5,9 +5,10 @@
 //! are written once over it, branch-free: every branch of the scalar algorithm is computed and a
 //! [`Mask`] selects between them. So a loop that calls them has no control flow, and LLVM
 //! vectorises it for whatever target features the function it is inlined into has: the batch
-//! kernel calls them one lane at a time (N = 1) inside loops over a group of particles; the tests
-//! evaluate eight values at once (N = 8, `F64x8`), with `ln`, `exp` and `pow`, which only they
-//! use. No intrinsics and only +, −, ×, ÷, sqrt, comparisons and bit operations (never `mul_add`): without fast-math LLVM does not
+//! kernel calls them one lane at a time (N = 1) inside loops over a group of particles; the
+//! adaptive kernel ([`super::batch`]'s `rosenbrock`) calls `expm1` and `pow` on its whole group
+//! at once; the tests evaluate eight values at once (N = 8, `F64x8`), also with `ln` and `exp`,
+//! which only they use. No intrinsics and only +, −, ×, ÷, sqrt, comparisons and bit operations (never `mul_add`): without fast-math LLVM does not
 //! contract a product and a sum, so the rounding of every operation is fixed by the source and
 //! SSE2, AVX2 and AVX-512 code give the same bits.
 //!
@@ -398,7 +399,6 @@ pub fn expm1<const N: usize>(x: Lanes<N>) -> Lanes<N> {
 ///
 /// pow(0, y > 0) = 0, pow(0, y < 0) = +∞, pow(+∞, y) = +∞ or 0, pow(x, 0) = 1, pow(1, y) = 1;
 /// negative x and NaN give NaN. Results beyond the `f64` range are +∞ or 0.
-#[cfg(test)]
 #[inline(always)]
 pub fn pow<const N: usize>(x: Lanes<N>, y: f64) -> Lanes<N> {
     let (t1, t2) = log2_pieces(x);
