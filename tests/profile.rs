@@ -113,9 +113,14 @@ fn cloud_riser(fluid: &str) -> String {
 
 #[test]
 fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
-    let mut uniform = instance(&cloud_riser("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n"));
-    let mut one =
-        instance(&cloud_riser("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n"));
+    // With dopri5, which runs the one-particle integration in both: the exponential Rosenbrock
+    // methods (the default) run in vector lanes in a uniform gas only, so far, and there the two
+    // differ by the lanes' rounding (`src/solver/batch/rosenbrock.rs`).
+    let dopri5 = "[solver]\nmethod = \"dopri5\"\n";
+    let mut uniform = instance(&cloud_riser(&format!("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n{dopri5}")));
+    let mut one = instance(&cloud_riser(&format!(
+        "density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n{dopri5}"
+    )));
     for step in 0..40 {
         run(&mut uniform, 1, 0.02);
         run(&mut one, 1, 0.02);

@@ -7,8 +7,9 @@
 //! the same landing on the end point, operation by operation, but for the transcendental
 //! functions (`powf` and `exp_m1` come from [`super::super::lanes`], within 1 ulp of std's). So a
 //! particle's step sizes differ from the scalar method's by rounding, and its end state agrees
-//! with the scalar one to rounding of the terms it is summed from (a step decision that flips
-//! on an error of exactly 1 ± ε would be the exception, never seen in the tests).
+//! with the scalar one to rounding of the terms it is summed from. The exception is an attempt
+//! whose error is within rounding of the tolerance, which the two may decide differently (seen
+//! once in 9·10⁴ steps in the tests; both results then meet the tolerance).
 //!
 //! [`LANES`] lanes work side by side through a queue of particles: a lane whose particle has
 //! reached the end of the interval stores it and takes the next particle that has not started,
