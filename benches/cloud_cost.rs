@@ -40,7 +40,7 @@ use std::time::Instant;
 
 use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
 use particle_drag_fmu::solver::Problem;
-use particle_drag_fmu::solver::batch::{self, BatchProblem, BatchState};
+use particle_drag_fmu::solver::batch::{self, BatchFluid, BatchProblem, BatchState};
 use rayon::prelude::*;
 use wide::{CmpLt, f64x4};
 
@@ -289,8 +289,7 @@ fn batch_problem<'a>(
             &constants.forcing[1][range.clone()],
             &constants.forcing[2][range],
         ],
-        fluid_velocity,
-        fluid_acceleration: [0.0; 3],
+        fluid: BatchFluid::Uniform { velocity: fluid_velocity, acceleration: [0.0; 3] },
     }
 }
 

@@ -14,7 +14,7 @@
 use std::time::Instant;
 
 use particle_drag_fmu::physics::{Fluid, Forces, Particle, Vec3};
-use particle_drag_fmu::solver::batch::{self, BatchProblem, BatchState, Buffers};
+use particle_drag_fmu::solver::batch::{self, BatchFluid, BatchProblem, BatchState, Buffers};
 use particle_drag_fmu::solver::{ExponentialRosenbrock, Method, Problem, RosenbrockScheme, State};
 
 #[path = "support/machine.rs"]
@@ -74,8 +74,7 @@ impl Cloud {
             reynolds_per_speed: &self.reynolds_per_speed,
             inverse_mass: &self.inverse_mass,
             forcing: [&self.forcing[0], &self.forcing[1], &self.forcing[2]],
-            fluid_velocity: [0.0; 3],
-            fluid_acceleration: [0.0; 3],
+            fluid: BatchFluid::Uniform { velocity: [0.0; 3], acceleration: [0.0; 3] },
         }
     }
 }

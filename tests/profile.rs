@@ -113,13 +113,19 @@ fn cloud_riser(fluid: &str) -> String {
 
 #[test]
 fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
-    // With dopri5, which runs the one-particle integration in both: the exponential Rosenbrock
-    // methods (the default) run in vector lanes in a uniform gas only, so far, and there the two
-    // differ by the lanes' rounding (`src/solver/batch/rosenbrock.rs`).
-    let dopri5 = "[solver]\nmethod = \"dopri5\"\n";
-    let mut uniform = instance(&cloud_riser(&format!("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n{dopri5}")));
+    // With the default method (its lanes take the one cell's fluid as each lane's own), with
+    // exponential Euler (its lanes one run of one cell), and with dopri5 (the one-particle
+    // integration in both).
+    for method in ["exponential_rosenbrock", "exponential_euler", "dopri5"] {
+        one_cell_against_the_uniform_fluid(&format!("[solver]\nmethod = \"{method}\"\n"));
+    }
+}
+
+/// `one_cell_gives_the_uniform_fluid_bit_for_bit` with the `[solver]` table `solver`.
+fn one_cell_against_the_uniform_fluid(solver: &str) {
+    let mut uniform = instance(&cloud_riser(&format!("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n{solver}")));
     let mut one = instance(&cloud_riser(&format!(
-        "density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n{dopri5}"
+        "density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n{solver}"
     )));
     for step in 0..40 {
         run(&mut uniform, 1, 0.02);
@@ -128,11 +134,11 @@ fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
             assert_eq!(
                 vector(&mut uniform, stem).map(f64::to_bits),
                 vector(&mut one, stem).map(f64::to_bits),
-                "{stem}"
+                "{solver}step {step}: {stem}"
             );
         }
         for name in ["cloud.mass", "cloud.force_coefficient", "cloud.escaped_mass", "cloud.max_reynolds"] {
-            assert_eq!(get(&mut uniform, name).to_bits(), get(&mut one, name).to_bits(), "step {step}: {name}");
+            assert_eq!(get(&mut uniform, name).to_bits(), get(&mut one, name).to_bits(), "{solver}step {step}: {name}");
         }
         assert_eq!(get(&mut one, "cloud.holdup[1]"), get(&mut one, "cloud.mass"));
         assert_eq!(get_integer(&mut one, "cloud.count[1]"), get_integer(&mut uniform, "cloud.count"));
@@ -423,5 +429,129 @@ fn each_cells_coefficient_linearises_that_cells_force_and_no_other() {
             assert_eq!(after[j - 1], before[j - 1], "cell {j} felt cell {k}'s gas");
         }
         set(&mut i, &name, u);
+    }
+}
+
+/// The parcels of the `[cloud]` table `cloud` in the riser of `EIGHT_CELLS`, 2 m wide, with
+/// gravity, buoyancy and the pressure gradient (whose `fluid.acceleration[k]` inputs also give
+/// each cell's gas its acceleration over the step), by `method`.
+fn riser_in_cells(method: &str, cloud: &str) -> String {
+    format!(
+        "[model]\nname = \"Lanes\"\n[fluid]\nviscosity = 1.8e-5\n{EIGHT_CELLS}[cloud]\n{cloud}\
+         [cloud.domain]\nmin = [-1.0, -1.0, 0.0]\nmax = [1.0, 1.0, 2.0]\n\
+         [effects.gravity]\n[effects.buoyancy]\n[effects.pressure_gradient]\n\
+         [solver]\nmethod = \"{method}\"\nstep = 1e-3\n\
+         [outputs]\nparticle = [\"position\", \"velocity\"]\nsolver = [\"steps\"]\n"
+    )
+}
+
+/// One parcel of radius `radius` at `at`, moving at `v0`, as a cloud's `[cloud]` table.
+fn one_parcel(count: usize, radius: f64, at: [f64; 3], v0: [f64; 3]) -> String {
+    format!(
+        "count = {count}\nparcel_size = 1.0\nradius = {radius:?}\ndensity = 2650.0\n\
+         initial_position = {at:?}\ninitial_velocity = {v0:?}\n"
+    )
+}
+
+/// The scale a parcel's `stem` ("position" or "velocity") `want` is summed on: its largest
+/// component, and for a velocity the fastest gas of `EIGHT_CELLS` (a parcel near its terminal
+/// velocity has v = u + w, its slip nearly cancelling the gas's velocity).
+fn scale(stem: &str, want: [f64; 3]) -> f64 {
+    let largest = want.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+    if stem == "velocity" { largest.max(0.6) } else { largest }
+}
+
+/// `got` against `want`, each component within `bound` of `scale(stem, want)`.
+fn close(stem: &str, got: [f64; 3], want: [f64; 3], bound: f64) -> bool {
+    got.iter().zip(&want).all(|(g, w)| (g - w).abs() <= bound * scale(stem, want))
+}
+
+#[test]
+fn in_a_gas_per_cell_the_lanes_move_each_parcel_as_it_moves_alone() {
+    // A cloud of one parcel runs the one-particle integration through the cells; a cloud of 3
+    // or more parcels runs exponential Euler in lanes, one of 8 or more the adaptive methods'
+    // lanes, each lane under its own parcel's cell's fluid. Identical parcels first, thrown up
+    // through faces, then a polydisperse cloud against each of its parcels alone, in gases that
+    // accelerate.
+    let (at, v0) = ([0.0, 0.01, 0.45], [0.02, 0.0, 8.0]);
+    for method in ["exponential_rosenbrock", "exponential_rosenbrock_43", "exponential_euler"] {
+        let mut alone = instance(&riser_in_cells(method, &one_parcel(1, 40e-6, at, v0)));
+        let mut many = instance(&riser_in_cells(method, &one_parcel(20, 40e-6, at, v0)));
+        let mut cells_crossed = 0;
+        for step in 0..30 {
+            let cell = get_integer(&mut many, "cloud.count[2]");
+            run(&mut alone, 1, 0.02);
+            run(&mut many, 1, 0.02);
+            cells_crossed += i32::from(get_integer(&mut many, "cloud.count[2]") != cell);
+            for stem in ["position", "velocity"] {
+                let want = vector(&mut alone, &format!("particle[1].{stem}"));
+                for p in 1..=20 {
+                    let got = vector(&mut many, &format!("particle[{p}].{stem}"));
+                    assert!(
+                        close(stem, got, want, 1e-13),
+                        "{method}, step {step}, parcel {p}: {stem} {got:?} vs {want:?}"
+                    );
+                }
+            }
+            let steps = get_integer(&mut alone, "solver.steps");
+            assert_eq!(get_integer(&mut many, "solver.steps"), 20 * steps, "{method}, step {step}");
+            for k in 1..=8 {
+                let name = format!("cloud.count[{k}]");
+                assert_eq!(get_integer(&mut many, &name), 20 * get_integer(&mut alone, &name), "{method}: {name}");
+            }
+        }
+        assert!(cells_crossed >= 1, "{method}: the parcels crossed out of cell 2");
+    }
+    let cloud = "count = 60\nparcel_size = 1e3\nseed = 7\n\
+                 radius = { lognormal = { median = 40e-6, geometric_std = 1.5 } }\ndensity = 2650.0\n\
+                 initial_position = { box = { min = [-0.05, -0.05, 0.6], max = [0.05, 0.05, 1.2] } }\n\
+                 initial_velocity = [0.0, 0.0, 0.5]\n";
+    for method in ["exponential_rosenbrock", "exponential_euler"] {
+        let mut many = instance(&riser_in_cells(method, cloud));
+        let mut each: Vec<Instance> = (1..=60)
+            .map(|p| {
+                let radius = get(&mut many, &format!("particle[{p}].radius"));
+                let at = vector(&mut many, &format!("particle[{p}].position"));
+                instance(&riser_in_cells(method, &one_parcel(1, radius, at, [0.0, 0.0, 0.5])))
+            })
+            .collect();
+        // Each cell's gas accelerating its own way.
+        for i in std::iter::once(&mut many).chain(each.iter_mut()) {
+            for k in 1..=8 {
+                set(i, &format!("fluid.acceleration[{k}].z"), 0.1 * k as f64 - 0.4);
+                set(i, &format!("fluid.acceleration[{k}].x"), 0.02);
+            }
+        }
+        let cells =
+            |i: &mut Instance| (1..=8).map(|k| get_integer(i, &format!("cloud.count[{k}]"))).collect::<Vec<_>>();
+        let (mut crossings, mut worst) = (0, 0.0f64);
+        for step in 0..20 {
+            let before = cells(&mut many);
+            run(&mut many, 1, 0.02);
+            crossings += i32::from(cells(&mut many) != before);
+            let mut steps = 0;
+            for (p, alone) in each.iter_mut().enumerate() {
+                run(alone, 1, 0.02);
+                steps += get_integer(alone, "solver.steps");
+                for stem in ["position", "velocity"] {
+                    let (got, want) = (
+                        vector(&mut many, &format!("particle[{}].{stem}", p + 1)),
+                        vector(alone, &format!("particle[1].{stem}")),
+                    );
+                    assert!(
+                        close(stem, got, want, 1e-13),
+                        "{method}, step {step}, parcel {}: {stem} {got:?} vs {want:?}",
+                        p + 1
+                    );
+                    worst = (0..3).fold(worst, |m, c| m.max((got[c] - want[c]).abs() / scale(stem, want)));
+                }
+            }
+            // An adaptive step decided differently within rounding of the tolerance would change
+            // the count by one; none does here.
+            assert_eq!(get_integer(&mut many, "solver.steps"), steps, "{method}, step {step}");
+        }
+        assert_eq!(get_integer(&mut many, "cloud.escaped_count"), 0, "{method}: the parcels stay in the riser");
+        assert!(crossings >= 5, "{method}: parcels crossed faces in {crossings} steps");
+        println!("{method}: a polydisperse cloud's lanes through the cells against each parcel alone: {worst:.1e}");
     }
 }

@@ -7,7 +7,7 @@ use rayon::prelude::*;
 
 use crate::physics::Particle;
 use crate::scene::{CloudDomain, Face, Profile};
-use crate::solver::batch::{self, BatchProblem, BatchState};
+use crate::solver::batch::{self, BatchFluid, BatchProblem, BatchState};
 use crate::solver::{ExponentialRosenbrock, FixedStep, Integrator, Scheme, SolveError};
 
 use super::walls::{self, Fate};
@@ -142,13 +142,9 @@ impl Cloud {
                 let weights = &weights[offset..offset + old.len()];
                 let chunk = CellChunk { particles, weights, parcel_size };
                 let method = (profile, template);
-                // (The adaptive lanes take a uniform fluid only, so far: through the cells, each
-                // parcel's steps are its own.)
                 return match vector_step {
-                    Some(LaneMethod::Euler(step)) => {
-                        cells_lanes_chunk((old, new), &chunk, &frozen, method, step, boundary, buffers)
-                    }
-                    _ => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
+                    Some(lanes) => cells_lanes_chunk((old, new), &chunk, &frozen, method, lanes, boundary, buffers),
+                    None => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
                 }
                 .map_err(|(j, e)| (offset + j, e));
             }
@@ -581,16 +577,18 @@ fn cells_chunk(
     Ok(steps)
 }
 
-/// Exponential Euler at internal step `step` over one chunk in a fluid per cell, in vector lanes:
-/// the parcels of each cell together in the lanes under that cell's fluid; a parcel that ends the
-/// step in another cell than it began in is stepped again through the cells (`cells.rs`), from
-/// its start, so that its crossing is located as [`cells_chunk`] locates it. The rest as there.
+/// `method` over one chunk in a fluid per cell, in vector lanes, each parcel under its cell's
+/// fluid: exponential Euler steps the parcels of each cell together (its lanes all take the same
+/// steps), the adaptive methods take each parcel into a lane with its own cell's fluid. A parcel
+/// that ends the step in another cell than it began in is stepped again through the cells
+/// (`cells.rs`), from its start, so that its crossing is located as [`cells_chunk`] locates it.
+/// The rest as there.
 fn cells_lanes_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     chunk: &CellChunk,
     frozen: &Frozen,
     (profile, template): (&Profile, Integrator),
-    step: Option<f64>,
+    method: LaneMethod,
     boundary: Option<Boundary>,
     buffers: &mut ChunkBuffers,
 ) -> Result<u64, (usize, SolveError)> {
@@ -599,10 +597,16 @@ fn cells_lanes_chunk(
     taken.resize(profile.cells, [0.0; 3]);
     by_cell.clear();
     by_cell.extend(old.iter().enumerate().map(|(j, m)| (profile.cell_of(m.position[profile.axis]), j)));
-    by_cell.sort_unstable();
-    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), LaneMethod::Euler(step), lanes)?;
-    // Every lane takes the same number of steps.
+    if let LaneMethod::Euler(_) = method {
+        by_cell.sort_unstable();
+    }
+    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), method, lanes)?;
+    // The steps the lanes took with parcel j: all the same in exponential Euler's.
     let each = steps / old.len().max(1) as u64;
+    let lane_steps = |j: usize| match method {
+        LaneMethod::Euler(_) => each,
+        LaneMethod::Rosenbrock(_) => lanes.accepted()[j],
+    };
     for (j, before) in old.iter().enumerate() {
         let m = new[j];
         let k = profile.cell_of(before.position[profile.axis]);
@@ -618,11 +622,11 @@ fn cells_lanes_chunk(
         let passage = if crossed {
             let passage =
                 cells::advance(old[j], p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
-            steps = steps - each + passage.steps;
+            steps = steps - lane_steps(j) + passage.steps;
             passage
         } else {
             let problem = frozen.problem_in(p, k);
-            cells::Passage { start: old[j], begin: 0.0, problem, end: m, cell: k, steps: each }
+            cells::Passage { start: old[j], begin: 0.0, problem, end: m, cell: k, steps: lane_steps(j) }
         };
         new[j] = finish(j, &passage, (template, frozen.h), boundary, &mut ledger, fates);
     }
@@ -646,9 +650,12 @@ enum LaneMethod {
     Rosenbrock(ExponentialRosenbrock),
 }
 
-/// `method` over one chunk in the fluid of `cell` (0 for a uniform one), across the parcels in
-/// vector lanes: the same steps as [`scalar_chunk`], to 1e-13 of the terms each result is
-/// summed from (exponential Euler: 1e-14).
+/// `method` over one chunk across the parcels in vector lanes: the same steps as
+/// [`scalar_chunk`], to 1e-13 of the terms each result is summed from (exponential Euler: 1e-14).
+/// In a uniform fluid `by_cell` is `None`; in a fluid per cell it holds (cell, parcel) for each
+/// lane, in cell order for exponential Euler, which steps each run of lanes of one cell under
+/// that cell's fluid, and in any order for the adaptive methods, whose lanes each take their own
+/// parcel's fluid.
 fn lanes_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     particles: &[[f64; 2]],
@@ -658,13 +665,16 @@ fn lanes_chunk(
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
     // Lane i holds parcel `parcel(i)`, in the fluid of `cell(i)`: in a uniform fluid parcel i in
-    // cell 0, in a fluid per cell the parcels in the order of their cells.
+    // cell 0.
     let parcel = |i: usize| by_cell.map_or(i, |order| order[i].1);
     let cell = |i: usize| by_cell.map_or(0, |order| order[i].0);
     let mut coefficients = [[0.0; CHUNK]; 6];
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
     let mut next_step = [0.0; CHUNK];
+    // The adaptive lanes in a fluid per cell: each lane its own parcel's fluid, in one batch.
+    let per_lane = by_cell.is_some() && matches!(method, LaneMethod::Rosenbrock(_));
+    let mut fluids = [[0.0; CHUNK]; 6];
     for i in 0..n {
         let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
         let problem = frozen.problem_in(p, cell(i));
@@ -673,6 +683,9 @@ fn lanes_chunk(
         coefficients[2][i] = problem.drag.inverse_mass;
         for c in 0..3 {
             coefficients[3 + c][i] = problem.forcing[c];
+            if per_lane {
+                (fluids[c][i], fluids[3 + c][i]) = (problem.fluid_velocity[c], problem.fluid_acceleration[c]);
+            }
             position[c][i] = m.position[c];
             velocity[c][i] = m.velocity[c];
         }
@@ -681,21 +694,30 @@ fn lanes_chunk(
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
     let [px, py, pz] = &mut position;
     let [vx, vy, vz] = &mut velocity;
-    // Each run of lanes of one cell under that cell's fluid.
+    let [ux, uy, uz, ax, ay, az] = &fluids;
+    // Each run of lanes of one fluid under that fluid (one run for the adaptive lanes).
     let mut steps = 0;
     let mut start = 0;
     while start < n {
-        let end = (start..n).find(|&i| cell(i) != cell(start)).unwrap_or(n);
-        let (fluid, a_f) = frozen.field.in_cell(cell(start));
+        let end = if per_lane { n } else { (start..n).find(|&i| cell(i) != cell(start)).unwrap_or(n) };
         let lanes = start..end;
+        let fluid = if per_lane {
+            let velocity = [&ux[lanes.clone()], &uy[lanes.clone()], &uz[lanes.clone()]];
+            BatchFluid::PerParticle {
+                velocity,
+                acceleration: [&ax[lanes.clone()], &ay[lanes.clone()], &az[lanes.clone()]],
+            }
+        } else {
+            let (fluid, a_f) = frozen.field.in_cell(cell(start));
+            BatchFluid::Uniform { velocity: fluid.velocity.into(), acceleration: a_f.into() }
+        };
         let problem = BatchProblem {
             law: frozen.forces.drag,
             stokes_coefficient: &stokes[lanes.clone()],
             reynolds_per_speed: &reynolds[lanes.clone()],
             inverse_mass: &inverse_mass[lanes.clone()],
             forcing: [&fx[lanes.clone()], &fy[lanes.clone()], &fz[lanes.clone()]],
-            fluid_velocity: fluid.velocity.into(),
-            fluid_acceleration: a_f.into(),
+            fluid,
         };
         let state = BatchState {
             position: [&mut px[lanes.clone()], &mut py[lanes.clone()], &mut pz[lanes.clone()]],

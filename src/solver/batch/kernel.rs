@@ -186,7 +186,7 @@ struct FluidStep {
 impl FluidStep {
     #[inline(always)]
     fn new(p: &BatchProblem, s: f64, h: f64) -> Self {
-        let (u, a) = (p.fluid_velocity, p.fluid_acceleration);
+        let (u, a) = p.fluid.uniform();
         let after = s + h;
         let travel = h * (s + 0.5 * h);
         FluidStep {

@@ -44,10 +44,54 @@ pub struct BatchProblem<'a> {
     pub inverse_mass: &'a [f64],
     /// [`Problem::forcing`] of each particle, per component \[m/s²\].
     pub forcing: [&'a [f64]; 3],
-    /// [`Problem::fluid_velocity`], the same for every particle \[m/s\].
-    pub fluid_velocity: [f64; 3],
-    /// [`Problem::fluid_acceleration`], the same for every particle \[m/s²\].
-    pub fluid_acceleration: [f64; 3],
+    /// The fluid's velocity and acceleration.
+    pub fluid: BatchFluid<'a>,
+}
+
+/// The fluid's velocity ([`Problem::fluid_velocity`], \[m/s\]) and acceleration
+/// ([`Problem::fluid_acceleration`], \[m/s²\]) for the particles of a batch.
+#[derive(Clone, Copy, Debug)]
+pub enum BatchFluid<'a> {
+    /// The same for every particle.
+    Uniform {
+        /// The fluid's velocity \[m/s\].
+        velocity: [f64; 3],
+        /// Its acceleration \[m/s²\].
+        acceleration: [f64; 3],
+    },
+    /// Each particle's own, per component, in slices of the batch length: a fluid given per cell,
+    /// each particle in its cell's. Only [`exponential_rosenbrock_in`] takes it (exponential
+    /// Euler's lanes step the particles of one fluid together, each cell's in turn).
+    PerParticle {
+        /// The fluid's velocity at each particle \[m/s\].
+        velocity: [&'a [f64]; 3],
+        /// Its acceleration at each particle \[m/s²\].
+        acceleration: [&'a [f64]; 3],
+    },
+}
+
+impl BatchFluid<'_> {
+    /// The velocity and acceleration particle `i` sees.
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> ([f64; 3], [f64; 3]) {
+        match self {
+            BatchFluid::Uniform { velocity, acceleration } => (*velocity, *acceleration),
+            BatchFluid::PerParticle { velocity, acceleration } => (velocity.map(|c| c[i]), acceleration.map(|c| c[i])),
+        }
+    }
+
+    /// The fluid of [`BatchFluid::Uniform`].
+    ///
+    /// # Panics
+    ///
+    /// If it is given per particle.
+    #[inline(always)]
+    fn uniform(&self) -> ([f64; 3], [f64; 3]) {
+        match self {
+            BatchFluid::Uniform { velocity, acceleration } => (*velocity, *acceleration),
+            BatchFluid::PerParticle { .. } => panic!("exponential Euler's lanes take one fluid for the whole batch"),
+        }
+    }
 }
 
 /// The particles' motion, advanced in place.
@@ -71,7 +115,8 @@ pub struct BatchState<'a> {
 ///
 /// # Panics
 ///
-/// If the slices of `problem` and `state` do not all have the same length.
+/// If the slices of `problem` and `state` do not all have the same length, or if the fluid is
+/// given per particle ([`BatchFluid::PerParticle`]).
 pub fn exponential_euler(
     problem: &BatchProblem,
     state: BatchState,
@@ -93,12 +138,14 @@ pub fn exponential_euler_in(
     exponential_euler_on(detected(), problem, state, interval, step, buffers)
 }
 
-/// The working memory of [`exponential_euler_in`]: the start states, for the rare failing
-/// fallback, and the particles that need it.
+/// The working memory of [`exponential_euler_in`] and [`exponential_rosenbrock_in`]: the start
+/// states, for the rare failing fallback, the particles that need it, and each particle's
+/// accepted steps.
 #[derive(Clone, Debug, Default)]
 pub struct Buffers {
     backup: Vec<f64>,
     fallback: Vec<usize>,
+    accepted: Vec<u64>,
 }
 
 impl Buffers {
@@ -106,7 +153,13 @@ impl Buffers {
     /// grows from step to step, and a step must not allocate.
     pub fn for_batches_of(n: usize) -> Self {
         // Seven per particle: a start state and, for the adaptive kernel, its next step.
-        Buffers { backup: Vec::with_capacity(7 * n), fallback: Vec::with_capacity(n) }
+        Buffers { backup: Vec::with_capacity(7 * n), fallback: Vec::with_capacity(n), accepted: Vec::with_capacity(n) }
+    }
+
+    /// The internal steps each particle of the last successful [`exponential_rosenbrock_in`]
+    /// accepted (their sum is what it returned); empty after any other call.
+    pub fn accepted(&self) -> &[u64] {
+        &self.accepted
     }
 }
 
@@ -126,6 +179,7 @@ fn exponential_euler_on(
     buffers: &mut Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = batch_length(problem, &state, &[]);
+    problem.fluid.uniform();
     let steps = match count_steps(interval, step) {
         Ok(0) => return Ok(0),
         Ok(steps) => steps,
@@ -140,10 +194,11 @@ fn exponential_euler_on(
     // The start state of every particle, for the rare failing fallback, copied as the vector
     // pass loads each group, into the caller's buffers (not thread-local ones: their destructor
     // would add TLS-destructor machinery to an FMU built for glibc 2.17).
-    let Buffers { backup, fallback } = buffers;
+    let Buffers { backup, fallback, accepted } = buffers;
     backup.clear();
     backup.reserve(6 * n);
     fallback.clear();
+    accepted.clear();
     let pass = Pass { problem, interval, step };
     match problem.law {
         DragLaw::SchillerNaumann => {
@@ -172,7 +227,14 @@ fn batch_length(problem: &BatchProblem, state: &BatchState, more: &[usize]) -> u
     let n = problem.stokes_coefficient.len();
     // Without a Vec: a step of a cloud allocates nothing (tests/allocations.rs).
     let lengths = || {
-        let constants = [problem.reynolds_per_speed, problem.inverse_mass].into_iter().chain(problem.forcing);
+        let fluid = match problem.fluid {
+            BatchFluid::Uniform { .. } => None,
+            BatchFluid::PerParticle { velocity, acceleration } => Some(velocity.into_iter().chain(acceleration)),
+        };
+        let constants = [problem.reynolds_per_speed, problem.inverse_mass]
+            .into_iter()
+            .chain(problem.forcing)
+            .chain(fluid.into_iter().flatten());
         let states = state.position.iter().chain(&state.velocity).map(|s| s.len());
         constants.map(<[f64]>::len).chain(states).chain(more.iter().copied())
     };
@@ -221,7 +283,9 @@ fn exponential_rosenbrock_on(
     buffers: &mut Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = batch_length(problem, &state, &[next_step.len()]);
-    let Buffers { backup, fallback } = buffers;
+    let Buffers { backup, fallback, accepted: each } = buffers;
+    each.clear();
+    each.resize(n, 0);
     // Every start state and next step, component by component, to put back on an error.
     backup.clear();
     for slice in state.position.iter().chain(&state.velocity) {
@@ -237,8 +301,15 @@ fn exponential_rosenbrock_on(
             controller: method.controller,
             interval,
         };
-        let mut pass =
-            rosenbrock::RosenbrockPass { problem, state: &mut state, next_step, settings, fallback, accepted: 0 };
+        let mut pass = rosenbrock::RosenbrockPass {
+            problem,
+            state: &mut state,
+            next_step,
+            settings,
+            fallback,
+            each: &mut each[..],
+            accepted: 0,
+        };
         run_narrow(isa, &mut pass);
         accepted = pass.accepted;
     } else {
@@ -254,6 +325,7 @@ fn exponential_rosenbrock_on(
             Ok((end, stats)) => {
                 store_particle(&mut state, i, &end);
                 next_step[i] = scalar.next_step.unwrap_or(0.0);
+                each[i] = stats.accepted;
                 accepted += stats.accepted;
             }
             Err(error) => {
@@ -261,6 +333,7 @@ fn exponential_rosenbrock_on(
                 for (slice, start) in slices.chain([next_step]).zip(backup.chunks(n)) {
                     slice.copy_from_slice(start);
                 }
+                each.clear();
                 return Err((i, error));
             }
         }
@@ -317,6 +390,7 @@ fn count_steps(interval: f64, step: Option<f64>) -> Result<u64, f64> {
 
 /// Particle `i` as a scalar [`Problem`].
 fn scalar_problem(p: &BatchProblem, i: usize) -> Problem {
+    let (velocity, acceleration) = p.fluid.of(i);
     Problem {
         drag: DragModel {
             law: p.law,
@@ -325,8 +399,8 @@ fn scalar_problem(p: &BatchProblem, i: usize) -> Problem {
             inverse_mass: p.inverse_mass[i],
         },
         forcing: Vec3::new(p.forcing[0][i], p.forcing[1][i], p.forcing[2][i]),
-        fluid_velocity: Vec3::from(p.fluid_velocity),
-        fluid_acceleration: Vec3::from(p.fluid_acceleration),
+        fluid_velocity: Vec3::from(velocity),
+        fluid_acceleration: Vec3::from(acceleration),
     }
 }
 

@@ -65,6 +65,8 @@ pub(super) struct RosenbrockPass<'k, 'a, 's> {
     pub(super) settings: Settings,
     /// The particles the lanes could not vouch for (in no particular order).
     pub(super) fallback: &'k mut Vec<usize>,
+    /// The accepted steps of each particle the lanes finished (the others' are left as they are).
+    pub(super) each: &'k mut [u64],
     /// The accepted steps of every particle the lanes finished.
     pub(super) accepted: u64,
 }
@@ -93,6 +95,9 @@ struct Team<const W: usize> {
     h: Tile<W>,
     attempts: [u64; W],
     accepted: [u64; W],
+    /// The fluid's velocity and acceleration at the lane's particle.
+    fluid_velocity: V3<W>,
+    fluid_acceleration: V3<W>,
     /// The particle's constants ([`BatchProblem`]'s), and the largest component of its forcing.
     stokes_coefficient: Tile<W>,
     reynolds_per_speed: Tile<W>,
@@ -107,7 +112,9 @@ impl<const W: usize> Team<W> {
     fn take(&mut self, l: usize, i: usize, pass: &RosenbrockPass) {
         let (p, interval) = (pass.problem, pass.settings.interval);
         self.parcel[l] = i;
+        let (u, a) = p.fluid.of(i);
         for k in 0..3 {
+            (self.fluid_velocity[k][l], self.fluid_acceleration[k][l]) = (u[k], a[k]);
             self.position[k][l] = pass.state.position[k][i];
             self.velocity[k][l] = pass.state.velocity[k][i];
             self.forcing[k][l] = p.forcing[k][i];
@@ -136,6 +143,7 @@ impl<const W: usize> Team<W> {
         self.parcel[l] = IDLE;
         for k in 0..3 {
             (self.position[k][l], self.velocity[k][l], self.forcing[k][l]) = (0.0, 0.0, 0.0);
+            (self.fluid_velocity[k][l], self.fluid_acceleration[k][l]) = (0.0, 0.0);
         }
         (self.stokes_coefficient[l], self.reynolds_per_speed[l], self.inverse_mass[l]) = (0.0, 0.0, 0.0);
         (self.forcing_max[l], self.s[l], self.h[l]) = (0.0, 0.0, interval);
@@ -148,13 +156,14 @@ impl<const W: usize> Team<W> {
 fn queue<S: Scheme, const W: usize>(pass: &mut RosenbrockPass) -> u64 {
     let n = pass.problem.inverse_mass.len();
     let Settings { tolerance, controller, interval, .. } = pass.settings;
-    let (u, a) = (pass.problem.fluid_velocity, pass.problem.fluid_acceleration);
     let smallest = interval * 1e-14;
     let mut team = Team::<W> {
         law: pass.problem.law,
         parcel: [IDLE; W],
         position: [[0.0; W]; 3],
         velocity: [[0.0; W]; 3],
+        fluid_velocity: [[0.0; W]; 3],
+        fluid_acceleration: [[0.0; W]; 3],
         s: [0.0; W],
         h: [0.0; W],
         attempts: [0; W],
@@ -185,7 +194,8 @@ fn queue<S: Scheme, const W: usize>(pass: &mut RosenbrockPass) -> u64 {
             let remaining = interval - team.s[l];
             last[l] = team.h[l] >= remaining * (1.0 - 1e-9);
             step[l] = if last[l] { remaining } else { team.h[l] };
-            let fluid = [u[0] + a[0] * team.s[l], u[1] + a[1] * team.s[l], u[2] + a[2] * team.s[l]];
+            let (u, a) = (&team.fluid_velocity, &team.fluid_acceleration);
+            let fluid = [0, 1, 2].map(|k| u[k][l] + a[k][l] * team.s[l]);
             let w = [0, 1, 2].map(|k| team.velocity[k][l] - fluid[k]);
             let threshold = max(max(w[0].abs(), w[1].abs()), w[2].abs()) * NEGLIGIBLE_SLIP;
             for k in 0..3 {
@@ -208,8 +218,9 @@ fn queue<S: Scheme, const W: usize>(pass: &mut RosenbrockPass) -> u64 {
             let (mut ev, mut ex) = (0.0, 0.0);
             let (mut v_max, mut w_max, mut after_max, mut w_after_max) = (0.0, 0.0, 0.0, 0.0);
             for k in 0..3 {
-                dx[k][l] = trial.dx[k][l] + (u[k] * h + a[k] * travel);
-                dv[k][l] = trial.dw[k][l] + a[k] * h;
+                let (u, a) = (team.fluid_velocity[k][l], team.fluid_acceleration[k][l]);
+                dx[k][l] = trial.dx[k][l] + (u * h + a * travel);
+                dv[k][l] = trial.dw[k][l] + a * h;
                 finite &= dx[k][l].is_finite()
                     & dv[k][l].is_finite()
                     & trial.error_x[k][l].is_finite()
@@ -217,7 +228,7 @@ fn queue<S: Scheme, const W: usize>(pass: &mut RosenbrockPass) -> u64 {
                 ev = max(ev, trial.error_w[k][l].abs());
                 ex = max(ex, trial.error_x[k][l].abs());
                 let v = team.velocity[k][l];
-                let w = v - u[k];
+                let w = v - u;
                 v_max = max(v_max, v.abs());
                 w_max = max(w_max, w.abs());
                 after_max = max(after_max, (v + dv[k][l]).abs());
@@ -271,6 +282,7 @@ fn queue<S: Scheme, const W: usize>(pass: &mut RosenbrockPass) -> u64 {
                         pass.state.velocity[k][i] = team.velocity[k][l];
                     }
                     total += team.accepted[l];
+                    pass.each[i] = team.accepted[l];
                     Outcome::Finished
                 } else {
                     team.s[l] += step[l];

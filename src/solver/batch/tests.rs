@@ -89,8 +89,7 @@ impl Cloud {
             reynolds_per_speed: &self.reynolds_per_speed,
             inverse_mass: &self.inverse_mass,
             forcing: [&self.forcing[0], &self.forcing[1], &self.forcing[2]],
-            fluid_velocity: self.fluid_velocity,
-            fluid_acceleration: self.fluid_acceleration,
+            fluid: BatchFluid::Uniform { velocity: self.fluid_velocity, acceleration: self.fluid_acceleration },
         }
     }
 
