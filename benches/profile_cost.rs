@@ -25,12 +25,16 @@ use support::{instance, median};
 /// The communication step \[s\].
 const INTERVAL: f64 = 1e-2;
 
-/// The riser of `n` parcels by `method`, its gas uniform (`cells` = 0) or in `cells` cells.
-fn riser(n: usize, method: &str, cells: usize) -> String {
+/// The riser of `n` parcels by `method`, its gas uniform (`cells` = 0) or in `cells` cells of
+/// `interpolation`.
+fn riser(n: usize, method: &str, cells: usize, interpolation: &str) -> String {
     let (fluid, outputs) = match cells {
         0 => ("[fluid]\nvelocity = [0.0, 0.0, 0.3]\n".to_string(), "\"force_on_fluid\""),
         k => (
-            format!("[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[fluid.profile]\naxis = \"z\"\ncells = {k}\n"),
+            format!(
+                "[fluid]\nvelocity = [0.0, 0.0, 0.3]\n[fluid.profile]\naxis = \"z\"\ncells = {k}\n\
+                 interpolation = \"{interpolation}\"\n"
+            ),
             "\"force_on_fluid\", \"count\"",
         ),
     };
@@ -76,12 +80,13 @@ fn main() {
     );
     println!();
     println!(
-        "| method | K | uniform: ns per parcel per doStep | K cells: ns per parcel per doStep | K cells / uniform |"
+        "| method | interpolation | K | uniform: ns per parcel per doStep | K cells: ns per parcel per doStep | K cells / uniform |"
     );
-    println!("|---|---|---|---|---|");
-    for method in ["method = \"exponential_rosenbrock\"", "method = \"exponential_euler\"\nstep = 1e-3"] {
+    println!("|---|---|---|---|---|---|");
+    let methods = ["method = \"exponential_rosenbrock\"", "method = \"exponential_euler\"\nstep = 1e-3"];
+    for (method, interpolation) in methods.iter().flat_map(|m| [(*m, "cell"), (*m, "linear")]) {
         for cells in [1, 4, 16, 64] {
-            let mut clouds = [instance(&riser(n, method, 0)), instance(&riser(n, method, cells))];
+            let mut clouds = [instance(&riser(n, method, 0, "")), instance(&riser(n, method, cells, interpolation))];
             let outputs = clouds.each_ref().map(real_outputs);
             let mut values = outputs.each_ref().map(|o| vec![0.0; o.len()]);
             for _ in 0..(0.5 / INTERVAL) as usize {
@@ -98,7 +103,7 @@ fn main() {
             let ratio = median(seconds[0].iter().zip(&seconds[1]).map(|(a, b)| b / a).collect());
             let name = method.lines().next().unwrap().trim_start_matches("method = ").trim_matches('"');
             println!(
-                "| {name} | {cells} | {:.1} | {:.1} | {ratio:.3} |",
+                "| {name} | {interpolation} | {cells} | {:.1} | {:.1} | {ratio:.3} |",
                 median(seconds[0].clone()) / n as f64 * 1e9,
                 median(seconds[1].clone()) / n as f64 * 1e9
             );

@@ -117,16 +117,30 @@ fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
     // exponential Euler (its lanes one run of one cell), and with dopri5 (the one-particle
     // integration in both).
     for method in ["exponential_rosenbrock", "exponential_euler", "dopri5"] {
-        one_cell_against_the_uniform_fluid(&format!("[solver]\nmethod = \"{method}\"\n"));
+        against_the_uniform_fluid(&format!("[solver]\nmethod = \"{method}\"\n"), "cells = 1\n");
     }
 }
 
-/// `one_cell_gives_the_uniform_fluid_bit_for_bit` with the `[solver]` table `solver`.
-fn one_cell_against_the_uniform_fluid(solver: &str) {
+#[test]
+fn linear_interpolation_between_equal_cells_gives_the_uniform_fluid_bit_for_bit() {
+    // The default method runs in lanes in both; exponential Euler runs its lanes in the uniform
+    // fluid but parcel by parcel when interpolated, so the two differ by the lanes' rounding.
+    for method in ["exponential_rosenbrock", "dopri5", "velocity_verlet"] {
+        against_the_uniform_fluid(
+            &format!("[solver]\nmethod = \"{method}\"\n"),
+            "cells = 5\ninterpolation = \"linear\"\n",
+        );
+    }
+}
+
+/// The cloud of `cloud_riser` in a uniform fluid and in the same fluid given per cell by the
+/// `[fluid.profile]` lines `cells` (along z), with the `[solver]` table `solver`: the same bits.
+fn against_the_uniform_fluid(solver: &str, cells: &str) {
     let mut uniform = instance(&cloud_riser(&format!("density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n{solver}")));
     let mut one = instance(&cloud_riser(&format!(
-        "density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\ncells = 1\n{solver}"
+        "density = 1.2\nvelocity = [0.0, 0.0, 0.4]\n[fluid.profile]\naxis = \"z\"\n{cells}{solver}"
     )));
+    let k = if cells.starts_with("cells = 1\n") { 1 } else { 5 };
     for step in 0..40 {
         run(&mut uniform, 1, 0.02);
         run(&mut one, 1, 0.02);
@@ -140,8 +154,13 @@ fn one_cell_against_the_uniform_fluid(solver: &str) {
         for name in ["cloud.mass", "cloud.force_coefficient", "cloud.escaped_mass", "cloud.max_reynolds"] {
             assert_eq!(get(&mut uniform, name).to_bits(), get(&mut one, name).to_bits(), "{solver}step {step}: {name}");
         }
-        assert_eq!(get(&mut one, "cloud.holdup[1]"), get(&mut one, "cloud.mass"));
-        assert_eq!(get_integer(&mut one, "cloud.count[1]"), get_integer(&mut uniform, "cloud.count"));
+        let holdup: f64 = (1..=k).map(|j| get(&mut one, &format!("cloud.holdup[{j}]"))).sum();
+        let mass = get(&mut one, "cloud.mass");
+        // One cell holds it all to the bit; five add up to it to rounding.
+        let bound = if k == 1 { 0.0 } else { 1e-14 * mass };
+        assert!((holdup - mass).abs() <= bound, "{solver}step {step}: holdup {holdup} of {mass}");
+        let count: i32 = (1..=k).map(|j| get_integer(&mut one, &format!("cloud.count[{j}]"))).sum();
+        assert_eq!(count, get_integer(&mut uniform, "cloud.count"));
     }
 }
 
@@ -262,10 +281,12 @@ fn a_grain_held_at_a_face_stays_on_it_and_the_gas_carries_its_weight() {
 
 /// 40 parcels in a tall box cut into four cells along z, each cell's gas moving and accelerating
 /// differently (one density, so that each parcel's buoyancy is the same in every cell), with
-/// gravity, buoyancy, the pressure gradient and added mass; by `method`.
+/// gravity, buoyancy, the pressure gradient and added mass; by `method`, its interpolation
+/// `INTERPOLATION` for the caller to replace.
 fn exchanging(method: &str) -> String {
     format!(
         "[model]\nname = \"Exchange\"\n[fluid]\ndensity = 1.2\n[fluid.profile]\naxis = \"z\"\ncells = 4\n\
+         interpolation = \"INTERPOLATION\"\n\
          velocity = [[0.2, 0.0, 1.5], [0.0, 0.1, 0.6], [0.0, 0.0, 0.1], [-0.1, 0.0, 0.4]]\n\
          [cloud]\ncount = 40\nparcel_size = 250.0\nseed = 11\n\
          radius = {{ uniform = {{ min = 20e-6, max = 90e-6 }} }}\ndensity = 2650.0\n\
@@ -281,8 +302,9 @@ fn exchanging(method: &str) -> String {
 fn the_momentum_source_is_what_the_parcels_gained_less_their_weight_and_buoyancy_with_every_method() {
     let g = 9.80665 * (1.0 - 1.2 / 2650.0);
     let (n, h) = (250.0, 0.01);
-    for method in METHODS {
-        let mut i = instance(&exchanging(method));
+    // Each with the cell's values and interpolated between the cell centres.
+    for (method, interpolation) in METHODS.iter().flat_map(|m| [(*m, "cell"), (*m, "linear")]) {
+        let mut i = instance(&exchanging(method).replace("INTERPOLATION", interpolation));
         for (k, a) in [(1, 0.4), (2, -0.2), (3, 0.0), (4, 1.1)] {
             set(&mut i, &format!("fluid.acceleration[{k}].z"), a);
         }
@@ -327,13 +349,22 @@ fn the_momentum_source_is_what_the_parcels_gained_less_their_weight_and_buoyancy
             let scale = scale_before + scale_after + weight;
             for c in 0..3 {
                 let off = (source[c] + gained[c]).abs() / scale;
-                assert!(off <= 1e-12, "{method}, step {step}, {c}: source {source:?} against {gained:?}");
+                assert!(
+                    off <= 1e-12,
+                    "{method} ({interpolation}), step {step}, {c}: source {source:?} against {gained:?}"
+                );
                 worst = worst.max(off);
             }
         }
-        assert_eq!(get_integer(&mut i, "cloud.escaped_count"), 0, "{method}: the test's parcels stay in the box");
-        assert!(crossed > 5, "{method}: parcels crossed faces in {crossed} steps");
-        println!("{method}: momentum source against the parcels' momentum within {worst:.1e} (relative)");
+        assert_eq!(
+            get_integer(&mut i, "cloud.escaped_count"),
+            0,
+            "{method} ({interpolation}): the test's parcels stay in the box"
+        );
+        assert!(crossed > 5, "{method} ({interpolation}): parcels crossed faces in {crossed} steps");
+        println!(
+            "{method} ({interpolation}): momentum source against the parcels' momentum within {worst:.1e} (relative)"
+        );
     }
 }
 
@@ -358,8 +389,8 @@ fn the_momentum_source_of_a_fed_cloud_counts_each_newcomer_from_its_feed_velocit
     // newcomer from its feed time τ_j = ((j + 1)·m − pending)/ṁ on (the schedule of the feed).
     let g = 9.80665 * (1.0 - 1.2 / 2650.0);
     let (h, m, flow, fed_velocity) = (0.01, 1e-4, 0.02, [0.1, 0.0, 0.5]);
-    for method in METHODS {
-        let mut i = instance(&fed_exchanging(method));
+    for (method, interpolation) in METHODS.iter().flat_map(|m| [(*m, "cell"), (*m, "linear")]) {
+        let mut i = instance(&fed_exchanging(method).replace("INTERPOLATION", interpolation));
         for (k, a) in [(1, 0.4), (2, -0.2), (3, 0.0), (4, 1.1)] {
             set(&mut i, &format!("fluid.acceleration[{k}].z"), a);
         }
@@ -374,7 +405,7 @@ fn the_momentum_source_of_a_fed_cloud_counts_each_newcomer_from_its_feed_velocit
             run(&mut i, 1, h);
             let (after, _) = momentum(&mut i);
             let fed = ((get(&mut i, "inlet.injected_mass") - injected_before) / m).round() as usize;
-            assert_eq!(fed, 2, "{method}, step {step}: two parcels fed in each step");
+            assert_eq!(fed, 2, "{method} ({interpolation}), step {step}: two parcels fed in each step");
             let weight_time: f64 = (0..fed).map(|j| h - ((j + 1) as f64 * m - pending) / flow).sum();
             let weight = g * (mass_before * h + m * weight_time);
             let mut source = [0.0; 3];
@@ -395,12 +426,21 @@ fn the_momentum_source_of_a_fed_cloud_counts_each_newcomer_from_its_feed_velocit
             let scale = norm(before) + norm(after) + norm(brought) + weight;
             for c in 0..3 {
                 let off = (source[c] + gained[c]).abs() / scale;
-                assert!(off <= 1e-12, "{method}, step {step}, {c}: source {source:?} against {gained:?}");
+                assert!(
+                    off <= 1e-12,
+                    "{method} ({interpolation}), step {step}, {c}: source {source:?} against {gained:?}"
+                );
                 worst = worst.max(off);
             }
         }
-        assert_eq!(get_integer(&mut i, "cloud.escaped_count"), 0, "{method}: the parcels stay in the box");
-        println!("{method}: a fed cloud's momentum source against its momentum within {worst:.1e} (relative)");
+        assert_eq!(
+            get_integer(&mut i, "cloud.escaped_count"),
+            0,
+            "{method} ({interpolation}): the parcels stay in the box"
+        );
+        println!(
+            "{method} ({interpolation}): a fed cloud's momentum source against its momentum within {worst:.1e} (relative)"
+        );
     }
 }
 
@@ -554,4 +594,95 @@ fn in_a_gas_per_cell_the_lanes_move_each_parcel_as_it_moves_alone() {
         assert!(crossings >= 5, "{method}: parcels crossed faces in {crossings} steps");
         println!("{method}: a polydisperse cloud's lanes through the cells against each parcel alone: {worst:.1e}");
     }
+}
+
+/// A Stokes grain (r = 50 µm, 2650 kg/m³, drag only) at `z0` at rest in a riser of four cells of
+/// 0.5 m whose gas rises at u = 0.1 + 0.4·z at each cell's centre, interpolated linearly, by
+/// `method`.
+fn gradient_riser(method: &str) -> String {
+    "[model]\nname = \"Gradient\"\n[fluid]\ndensity = 1.2\nviscosity = 1.8e-5\n[effects.drag]\nlaw = \"stokes\"\n\
+     [cloud]\ncount = 1\nradius = 5e-5\ndensity = 2650.0\n\
+     initial_position = [0.0, 0.0, 0.5]\ninitial_velocity = [0.0, 0.0, 0.0]\n\
+     [cloud.domain]\nmin = [-0.05, -0.05, 0.0]\nmax = [0.05, 0.05, 2.0]\n\
+     [fluid.profile]\naxis = \"z\"\ncells = 4\ninterpolation = \"linear\"\n\
+     velocity = [[0.0, 0.0, 0.2], [0.0, 0.0, 0.4], [0.0, 0.0, 0.6], [0.0, 0.0, 0.8]]\n\
+     [solver]\nmethod = \"METHOD\"\ntolerance = 1e-12\nstep = 1e-4\n"
+        .replace("METHOD", method)
+}
+
+#[test]
+fn with_linear_interpolation_a_grain_in_a_gas_gradient_converges_to_the_closed_form_at_second_order() {
+    // Between the first and the last centre the gas is u(z) = 0.4·(z + 0.25) exactly, so
+    // y = z + 0.25 obeys y'' = (0.4·y − y')/τ: y = A·e^(r₁t) + B·e^(r₂t), r² + r/τ − 0.4/τ = 0.
+    // Over each communication step the grain sees the gas velocity at its start changing at
+    // (v·∇)u from there: the gas it sees is right to O(h²) in the step, its path to O(h³), so the
+    // error at a fixed time falls as h².
+    let tau = 2.0 * 2650.0 * 5e-5f64.powi(2) / (9.0 * 1.8e-5);
+    let disc = (1.0 / (tau * tau) + 1.6 / tau).sqrt();
+    let (r1, r2) = ((-1.0 / tau + disc) / 2.0, (-1.0 / tau - disc) / 2.0);
+    let (y0, v0) = (0.75, 0.0);
+    let a = (v0 - r2 * y0) / (r1 - r2);
+    let b = y0 - a;
+    let exact =
+        |t: f64| (a * (r1 * t).exp() + b * (r2 * t).exp() - 0.25, a * r1 * (r1 * t).exp() + b * r2 * (r2 * t).exp());
+    for method in ["exponential_rosenbrock", "dopri5", "exponential_euler"] {
+        let mut errors = Vec::new();
+        for steps in [10, 20, 40, 80] {
+            let mut i = instance(&gradient_riser(method));
+            run(&mut i, steps, 1.0 / steps as f64);
+            let (z, w) = exact(1.0);
+            let got = (get(&mut i, "particle[1].position.z"), get(&mut i, "particle[1].velocity.z"));
+            assert!(got.0 < 1.75, "{method}: the grain stays between the end centres");
+            errors.push(((got.0 - z).abs() / z).max((got.1 - w).abs() / w));
+        }
+        let errors_text = errors.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>().join(", ");
+        println!("{method}: relative error at t = 1 s with 10, 20, 40, 80 steps: {errors_text}");
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!((1.8..2.4).contains(&order), "{method}: order {order:.2} ({errors_text})");
+        }
+        assert!(errors[3] < 2e-5, "{method}: {errors_text}");
+    }
+}
+
+#[test]
+fn with_linear_interpolation_each_parcels_force_goes_to_the_two_cells_it_sees_by_their_weights() {
+    let linear = EIGHT_CELLS.replace("cells = 8\n", "cells = 8\ninterpolation = \"linear\"\n");
+    let mut i = instance(&cloud_riser(&linear));
+    for step in 0..20 {
+        run(&mut i, 1, 0.02);
+        let total = vector(&mut i, "cloud.force_on_fluid");
+        let (mut sum, mut scale) = ([0.0; 3], 0.0);
+        let mut coefficient = 0.0;
+        for k in 1..=8 {
+            let f = vector(&mut i, &format!("cloud.force_on_fluid[{k}]"));
+            for c in 0..3 {
+                sum[c] += f[c];
+                scale += f[c].abs();
+            }
+            coefficient += get(&mut i, &format!("cloud.force_coefficient[{k}]"));
+        }
+        for c in 0..3 {
+            assert!((sum[c] - total[c]).abs() <= 1e-12 * scale, "step {step}: {sum:?} against {total:?}");
+        }
+        let whole = get(&mut i, "cloud.force_coefficient");
+        assert!((coefficient - whole).abs() <= 1e-12 * whole, "step {step}: {coefficient} against {whole}");
+    }
+    // One parcel at z = 0.6 m: between the centres of cells 2 (0.375 m) and 3 (0.625 m), 0.9 of
+    // the way to cell 3's.
+    let one = "count = 1\nparcel_size = 1.0\nradius = 4e-5\ndensity = 2650.0\n\
+               initial_position = [0.0, 0.0, 0.6]\ninitial_velocity = [0.0, 0.0, 0.5]\n";
+    let mut i = instance(
+        &riser_in_cells("exponential_rosenbrock", one)
+            .replace("cells = 8\n", "cells = 8\ninterpolation = \"linear\"\n"),
+    );
+    let total = vector(&mut i, "cloud.force_on_fluid");
+    let (f2, f3) = (vector(&mut i, "cloud.force_on_fluid[2]"), vector(&mut i, "cloud.force_on_fluid[3]"));
+    let t = (0.6 - 0.375) / 0.25;
+    for c in 0..3 {
+        assert!((f3[c] - t * total[c]).abs() <= 1e-14 * total[c].abs(), "{f3:?} against {t} of {total:?}");
+        assert!((f2[c] - (1.0 - t) * total[c]).abs() <= 1e-13 * total[c].abs(), "{f2:?} against {total:?}");
+    }
+    assert_eq!(get_integer(&mut i, "cloud.count[3]"), 1, "the parcel is in cell 3 alone");
+    assert_eq!(get(&mut i, "cloud.holdup[2]"), 0.0);
 }

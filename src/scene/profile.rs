@@ -7,7 +7,9 @@
 //! model means by them): the fluid it sees jumps where it crosses a face between two cells, and
 //! the cloud's step locates that crossing on the parcel's own integration and goes on from there
 //! in the next cell (`model/cloud/cells.rs`). Beyond the end cells' outer faces (outside the
-//! domain) a parcel sees the end cell's fluid.
+//! domain) a parcel sees the end cell's fluid. With `interpolation = "linear"` it sees the values
+//! interpolated linearly between the two nearest cell centres ([`Profile::shares`]), and the end
+//! cells' beyond the end centres.
 
 use toml::Spanned;
 
@@ -22,6 +24,9 @@ pub const MAX_CELLS: usize = 1000;
 pub enum Interpolation {
     /// The values of the cell the parcel is in.
     Cell,
+    /// The values interpolated linearly between the cell centres on either side of the parcel
+    /// (the end cell's beyond the end centres).
+    Linear,
 }
 
 impl Interpolation {
@@ -29,6 +34,7 @@ impl Interpolation {
     pub const fn name(self) -> &'static str {
         match self {
             Interpolation::Cell => "cell",
+            Interpolation::Linear => "linear",
         }
     }
 }
@@ -71,6 +77,30 @@ impl Profile {
             k += 1;
         }
         k
+    }
+
+    /// The cells whose values a point at `coordinate` along the axis sees, and their weights:
+    /// its own cell's with weight 1 (`"cell"`), or (`"linear"`) the cells of the two nearest
+    /// centres, weighted by nearness (the end cell's alone beyond the end centres). The weights
+    /// add up to 1; the second cell's is 0 where only one counts.
+    pub fn shares(&self, coordinate: f64) -> [(usize, f64); 2] {
+        if self.interpolation == Interpolation::Cell {
+            let k = self.cell_of(coordinate);
+            return [(k, 1.0), (k, 0.0)];
+        }
+        // In units of cells from the first centre.
+        let u = (coordinate - self.min) * self.width.1 - 0.5;
+        // (Written so that a NaN coordinate takes the first cell.)
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(u > 0.0) {
+            return [(0, 1.0), (0, 0.0)];
+        }
+        let k = u.floor();
+        if k >= (self.cells - 1) as f64 {
+            return [(self.cells - 1, 1.0), (self.cells - 1, 0.0)];
+        }
+        let (k, upper) = (k as usize, u - k);
+        [(k, 1.0 - upper), (k + 1, upper)]
     }
 
     /// The face between cells `j − 1` and `j` \[m\].
@@ -192,18 +222,12 @@ pub(super) fn parse(
     let interpolation = match raw.interpolation {
         None => Interpolation::Cell,
         Some(i) if i.get_ref() == "cell" => Interpolation::Cell,
-        Some(i) if i.get_ref() == "linear" => {
-            return Err(source.error(
-                Some(i.span()),
-                "fluid.profile.interpolation",
-                "\"linear\" is not available yet: a parcel sees its cell's values (\"cell\")",
-            ));
-        }
+        Some(i) if i.get_ref() == "linear" => Interpolation::Linear,
         Some(i) => {
             return Err(source.error(
                 Some(i.span()),
                 "fluid.profile.interpolation",
-                format!("unknown interpolation \"{}\" (one of: cell)", i.get_ref()),
+                format!("unknown interpolation \"{}\" (one of: cell, linear)", i.get_ref()),
             ));
         }
     };
@@ -284,10 +308,10 @@ mod tests {
             "give one of the two",
         );
         refused(
-            &riser("", &format!("{z}cells = 2\ninterpolation = \"linear\"\n"), true),
+            &riser("", &format!("{z}cells = 2\ninterpolation = \"cubic\"\n"), true),
             14,
             "fluid.profile.interpolation",
-            "not available yet",
+            "unknown interpolation \"cubic\" (one of: cell, linear)",
         );
         refused(
             &riser("", &format!("{z}cells = 2\nspacing = 1\n"), true),
@@ -312,6 +336,33 @@ mod tests {
             velocity: Located { value: vec![[0.0; 3]; cells], span: None },
             density: Located { value: vec![1.2; cells], span: None },
             viscosity: Located { value: vec![1.8e-5; cells], span: None },
+        }
+    }
+
+    #[test]
+    fn linear_shares_weigh_the_two_nearest_centres_and_the_end_cells_alone_beyond_the_end_centres() {
+        // Four cells of 0.5 m from 0 to 2 m: centres at 0.25, 0.75, 1.25 and 1.75.
+        let p = Profile { interpolation: Interpolation::Linear, ..profile(4) };
+        let cases = [
+            (-3.0, [(0, 1.0), (0, 0.0)]),
+            (0.1, [(0, 1.0), (0, 0.0)]),
+            (0.25, [(0, 1.0), (0, 0.0)]),
+            (0.5, [(0, 0.5), (1, 0.5)]),
+            (0.875, [(1, 0.75), (2, 0.25)]),
+            (1.625, [(2, 0.25), (3, 0.75)]),
+            (1.75, [(3, 1.0), (3, 0.0)]),
+            (2.5, [(3, 1.0), (3, 0.0)]),
+            (f64::NAN, [(0, 1.0), (0, 0.0)]),
+        ];
+        for (z, want) in cases {
+            let got = p.shares(z);
+            assert_eq!(got, want, "z = {z}");
+            assert_eq!(got[0].1 + got[1].1, 1.0, "z = {z}");
+        }
+        // With "cell", the cell that holds the point, alone.
+        let cell = profile(4);
+        for z in [-1.0, 0.3, 0.5, 1.99, 7.0] {
+            assert_eq!(cell.shares(z), [(cell.cell_of(z), 1.0), (cell.cell_of(z), 0.0)], "z = {z}");
         }
     }
 

@@ -15,8 +15,8 @@
 //! face [`HELD_AFTER`] times in a row within a step, it stays on the face for the rest of the step,
 //! its velocity across the face 0, moved along it by the gas of the cell it is in.
 
-use crate::physics::{Fluid, Vec3};
-use crate::scene::{CloudDomain, Profile, WallLaw};
+use crate::physics::{Fluid, Forces, Linearised, Particle, Vec3};
+use crate::scene::{CloudDomain, Interpolation, Profile, WallLaw};
 use crate::solver::{Integrator, Problem, SolveError};
 
 use super::{Frozen, Leg, Motion, crossing};
@@ -67,9 +67,72 @@ impl<'a> FluidField<'a> {
         }
     }
 
-    /// The fluid at `position` and its acceleration.
-    pub fn at(&self, position: &[f64; 3]) -> (&'a Fluid, Vec3) {
-        self.in_cell(self.cell(position))
+    /// The cells a parcel at `position` sees and their weights ([`Profile::shares`]): cell 0
+    /// alone in a uniform fluid. A second share of weight 0 stands for none.
+    pub fn shares(&self, position: &[f64; 3]) -> impl Iterator<Item = (usize, f64)> + Clone {
+        let shares = match self {
+            FluidField::Uniform { .. } => [(0, 1.0), (0, 0.0)],
+            FluidField::Cells { profile, .. } => profile.shares(position[profile.axis]),
+        };
+        // (The weight-0 share is skipped, so that a parcel of one cell adds to it alone, as before.)
+        shares.into_iter().enumerate().filter(|&(i, (_, w))| i == 0 || w != 0.0).map(|(_, s)| s)
+    }
+
+    /// Whether a parcel sees the cells' values interpolated (`interpolation = "linear"`) rather
+    /// than its own cell's.
+    pub fn is_linear(&self) -> bool {
+        matches!(self, FluidField::Cells { profile, .. } if profile.interpolation == Interpolation::Linear)
+    }
+
+    /// The fluid at `position` and its own acceleration Du/Dt, what the pressure gradient and
+    /// added mass take (with `"linear"`, ∂u/∂t + (u·∇)u).
+    pub fn at(&self, position: &[f64; 3]) -> (Fluid, Vec3) {
+        let (fluid, own, _) = self.seen(position, None);
+        (fluid, own)
+    }
+
+    /// The fluid a parcel at `position` moving at `velocity` sees: the fluid, its own acceleration
+    /// (as [`FluidField::at`]), and how fast the fluid velocity the parcel sees changes along its
+    /// path, ∂u/∂t + (v·∇)u (`velocity` `None`: the fluid's own). In a uniform fluid and with
+    /// `"cell"` both are the input acceleration; with `"linear"` the fluid's values are
+    /// interpolated between the two nearest cell centres ([`Profile::shares`]) and so is ∂u/∂t,
+    /// and ∇u is the slope between those centres (0 beyond the end centres).
+    pub fn seen(&self, position: &[f64; 3], velocity: Option<&[f64; 3]>) -> (Fluid, Vec3, Vec3) {
+        let FluidField::Cells { profile, fluids, a_f } = *self else {
+            let (fluid, a) = self.in_cell(0);
+            return (*fluid, a, a);
+        };
+        if profile.interpolation == Interpolation::Cell {
+            let (fluid, a) = self.in_cell(self.cell(position));
+            return (*fluid, a, a);
+        }
+        let [(lo, _), (hi, t)] = profile.shares(position[profile.axis]);
+        let (below, above) = (&fluids[lo], &fluids[hi]);
+        // lo + t·(hi − lo): exactly a cell's value where the two are equal or t is 0.
+        let lerp = |a: f64, b: f64| a + t * (b - a);
+        let fluid = Fluid {
+            velocity: below.velocity + t * (above.velocity - below.velocity),
+            density: lerp(below.density, above.density),
+            viscosity: lerp(below.viscosity, above.viscosity),
+        };
+        let a = a_f[lo] + t * (a_f[hi] - a_f[lo]);
+        if lo == hi {
+            return (fluid, a, a);
+        }
+        let slope = (above.velocity - below.velocity) * profile.width.1;
+        let axis = profile.axis;
+        let own = a + slope * fluid.velocity[axis];
+        let along = velocity.map_or(own, |v| a + slope * v[axis]);
+        (fluid, own, along)
+    }
+
+    /// The one-particle problem of a parcel of `particle` at `m`, under `forces`, in the fluid it
+    /// sees there ([`FluidField::seen`]): the forces take the fluid's own acceleration, the
+    /// integration the fluid velocity's change along the parcel's path.
+    pub fn problem(&self, particle: &Particle, m: &Motion, forces: &Forces) -> Problem {
+        let (fluid, own, along) = self.seen(&m.position, Some(&m.velocity));
+        let Linearised { drag, forcing } = forces.linearise_along(particle, &fluid, own, along);
+        Problem { drag, forcing, fluid_velocity: fluid.velocity, fluid_acceleration: along }
     }
 }
 

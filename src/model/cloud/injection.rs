@@ -187,6 +187,9 @@ pub(super) fn arrive(
     let mut taken = Vec::new();
     let real = feed.parcel_mass;
     let mut ledger = |k: usize, leg: Leg| taken.push((k, frozen.taken(&particle, real, k, leg)));
+    if frozen.field.is_linear() {
+        return arrive_interpolated((start, particle, weight), feed.parcel_mass, time, frozen, template, boundary);
+    }
     let (mut end, steps, problem, (leg_start, leg_begin, cell)) = match frozen.field {
         FluidField::Cells { profile, .. } => {
             let p = cells::advance(start, &particle, frozen, (profile, template), time, &mut ledger)?;
@@ -212,4 +215,36 @@ pub(super) fn arrive(
         _ => last_leg((&leg_start, &end, frozen.h - leg_begin)),
     }
     Ok(Newcomer { time, particle, weight, end, fate, steps, taken })
+}
+
+/// [`arrive`] of the parcel drawn as `(start, particle, weight)`, of `real` kilograms of
+/// particles, in a fluid interpolated between the cell centres: under the fluid it sees where it
+/// appears (the fluid velocity there at its time `time`, its change along the path frozen over
+/// the rest of the step), its momentum shared between the cells it sees there by their weights.
+fn arrive_interpolated(
+    (start, particle, weight): (Motion, [f64; 2], f64),
+    real: f64,
+    time: f64,
+    frozen: &Frozen,
+    template: Integrator,
+    boundary: Option<Boundary>,
+) -> Result<Newcomer, SolveError> {
+    let sphere = Particle { radius: particle[0], density: particle[1] };
+    let problem = frozen.field.problem(&sphere, &start, frozen.forces).later(time);
+    let (mut end, stats) = start.advanced(&problem, template, frozen.h - time)?;
+    let (fluid, ..) = frozen.field.seen(&start.position, None);
+    let shares = frozen.field.shares(&start.position);
+    let mut taken = Vec::new();
+    let mut ledger = |leg: Leg| {
+        let momentum = frozen.taken_in(&particle, real, &fluid, leg);
+        taken.extend(shares.clone().map(|(k, share)| (k, momentum.map(|c| share * c))));
+    };
+    let mut fate = Fate::Inside;
+    match boundary {
+        Some(b) if !b.domain.contains(end.position) => {
+            (end, fate) = walls::resolve(start, end, problem, template, (time, frozen.h), b, &mut ledger);
+        }
+        _ => ledger((&start, &end, frozen.h - time)),
+    }
+    Ok(Newcomer { time, particle, weight, end, fate, steps: stats.accepted, taken })
 }

@@ -25,7 +25,7 @@ mod walls;
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::{Forces, Particle, Vec3};
+use crate::physics::{Fluid, Forces, Particle, Vec3};
 use crate::scene::sampling::{stream, unit_draw};
 use crate::scene::{CloudDomain, CloudScene, Face, ScalarSpec, VectorSpec};
 use crate::solver::{Integrator, Method, Problem, SolveError, State, Stats};
@@ -113,9 +113,13 @@ impl Frozen<'_> {
     /// The momentum a leg of `real` kilograms of particles of radius and density `p` took from
     /// the gas of cell `k`, going from `from` to `to` in `duration` \[kg·m/s\]: its change of
     /// momentum less the impulse of its weight and buoyancy, the forces the gas does not feel.
-    pub(super) fn taken(&self, p: &[f64; 2], real: f64, k: usize, (from, to, duration): Leg) -> [f64; 3] {
+    pub(super) fn taken(&self, p: &[f64; 2], real: f64, k: usize, leg: Leg) -> [f64; 3] {
+        self.taken_in(p, real, self.field.in_cell(k).0, leg)
+    }
+
+    /// [`Frozen::taken`] from the gas `fluid` (an interpolated one).
+    pub(super) fn taken_in(&self, p: &[f64; 2], real: f64, fluid: &Fluid, (from, to, duration): Leg) -> [f64; 3] {
         let particle = Particle { radius: p[0], density: p[1] };
-        let (fluid, _) = self.field.in_cell(k);
         let g = self.forces.body_force(&particle, fluid) / particle.mass();
         std::array::from_fn(|c| real * ((to.velocity[c] - from.velocity[c]) - g[c] * duration))
     }

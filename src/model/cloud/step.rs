@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::physics::Particle;
 use crate::scene::{CloudDomain, Face, Profile};
 use crate::solver::batch::{self, BatchFluid, BatchProblem, BatchState};
-use crate::solver::{ExponentialRosenbrock, FixedStep, Integrator, Scheme, SolveError};
+use crate::solver::{ExponentialRosenbrock, FixedStep, Integrator, Problem, Scheme, SolveError};
 
 use super::walls::{self, Fate};
 use super::{
@@ -74,6 +74,8 @@ struct ChunkBuffers {
     taken: Vec<[f64; 3]>,
     /// In a fluid per cell, in lanes: (cell, parcel) of the chunk's parcels, in cell order.
     by_cell: Vec<(usize, usize)>,
+    /// In an interpolated fluid: each parcel's problem over the step.
+    problems: Vec<Problem>,
 }
 
 impl Clone for Scratch {
@@ -143,13 +145,18 @@ impl Cloud {
                 let chunk = CellChunk { particles, weights, parcel_size };
                 let method = (profile, template);
                 return match vector_step {
+                    _ if field.is_linear() => {
+                        linear_chunk((old, new), &chunk, &frozen, method, vector_step, boundary, buffers)
+                    }
                     Some(lanes) => cells_lanes_chunk((old, new), &chunk, &frozen, method, lanes, boundary, buffers),
                     None => cells_chunk((old, new), &chunk, &frozen, method, boundary, buffers),
                 }
                 .map_err(|(j, e)| (offset + j, e));
             }
             let steps = match vector_step {
-                Some(method) => lanes_chunk((old, new), particles, (&frozen, None), method, &mut buffers.lanes),
+                Some(method) => {
+                    lanes_chunk((old, new), particles, (&frozen, LaneProblems::Uniform), method, &mut buffers.lanes)
+                }
                 None => scalar_chunk(old, new, particles, &frozen, template),
             }
             .map_err(|(j, e)| (offset + j, e))?;
@@ -171,6 +178,7 @@ impl Cloud {
             // (Each chunk's fates and lane buffers hold up to its CHUNK parcels from the start.)
             scratch.chunk_buffers.resize_with(chunks, || ChunkBuffers {
                 fates: Vec::with_capacity(CHUNK),
+                problems: if field.is_linear() { Vec::with_capacity(CHUNK) } else { Vec::new() },
                 lanes: batch::Buffers::for_batches_of(CHUNK),
                 ..Default::default()
             });
@@ -592,7 +600,7 @@ fn cells_lanes_chunk(
     boundary: Option<Boundary>,
     buffers: &mut ChunkBuffers,
 ) -> Result<u64, (usize, SolveError)> {
-    let ChunkBuffers { lanes, fates, taken, by_cell } = buffers;
+    let ChunkBuffers { lanes, fates, taken, by_cell, .. } = buffers;
     taken.clear();
     taken.resize(profile.cells, [0.0; 3]);
     by_cell.clear();
@@ -600,7 +608,7 @@ fn cells_lanes_chunk(
     if let LaneMethod::Euler(_) = method {
         by_cell.sort_unstable();
     }
-    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, Some(by_cell)), method, lanes)?;
+    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, LaneProblems::Cells(by_cell)), method, lanes)?;
     // The steps the lanes took with parcel j: all the same in exponential Euler's.
     let each = steps / old.len().max(1) as u64;
     let lane_steps = |j: usize| match method {
@@ -633,6 +641,65 @@ fn cells_lanes_chunk(
     Ok(steps)
 }
 
+/// `template` over one chunk in a fluid interpolated between the cell centres (`"linear"`):
+/// each parcel under the fluid it sees at the step's start, the change of the fluid velocity along
+/// its path frozen over the step ([`FluidField::problem`]); in vector lanes with the adaptive
+/// methods (`method`), else parcel by parcel. The fluid seen varies continuously, so no crossing
+/// is located. The momentum each leg takes goes to the cells the parcel saw at the step's start,
+/// by the weights it saw them with. Those that end outside the domain go through the walls, as in
+/// [`cells_chunk`].
+fn linear_chunk(
+    (old, new): (&[Motion], &mut [Motion]),
+    chunk: &CellChunk,
+    frozen: &Frozen,
+    (profile, template): (&Profile, Integrator),
+    method: Option<LaneMethod>,
+    boundary: Option<Boundary>,
+    buffers: &mut ChunkBuffers,
+) -> Result<u64, (usize, SolveError)> {
+    let ChunkBuffers { lanes, fates, taken, problems, .. } = buffers;
+    taken.clear();
+    taken.resize(profile.cells, [0.0; 3]);
+    let sphere = |p: &[f64; 2]| Particle { radius: p[0], density: p[1] };
+    problems.clear();
+    problems.extend(old.iter().zip(chunk.particles).map(|(m, p)| frozen.field.problem(&sphere(p), m, frozen.forces)));
+    let steps = match method {
+        Some(method @ LaneMethod::Rosenbrock(_)) => {
+            lanes_chunk((old, new), chunk.particles, (frozen, LaneProblems::Given(problems)), method, lanes)?
+        }
+        _ => {
+            let mut steps = 0;
+            for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
+                let (after, stats) = before.advanced(&problems[j], template, frozen.h).map_err(|e| (j, e))?;
+                *m = after;
+                steps += stats.accepted;
+            }
+            steps
+        }
+    };
+    for (j, before) in old.iter().enumerate() {
+        let (p, real) = (&chunk.particles[j], chunk.real_mass(j));
+        let (fluid, ..) = frozen.field.seen(&before.position, None);
+        let shares = frozen.field.shares(&before.position);
+        let mut ledger = |leg: Leg| {
+            let momentum = frozen.taken_in(p, real, &fluid, leg);
+            for (k, share) in shares.clone() {
+                add(&mut taken[k], momentum.map(|c| share * c));
+            }
+        };
+        match boundary {
+            Some(boundary) if !boundary.domain.contains(new[j].position) => {
+                let (end, fate) =
+                    walls::resolve(*before, new[j], problems[j], template, (0.0, frozen.h), boundary, &mut ledger);
+                new[j] = end;
+                fates.push((j, fate));
+            }
+            _ => ledger((before, &new[j], frozen.h)),
+        }
+    }
+    Ok(steps)
+}
+
 /// `b` added to `a`, component by component.
 pub(super) fn add(a: &mut [f64; 3], b: [f64; 3]) {
     for (x, y) in a.iter_mut().zip(b) {
@@ -650,34 +717,50 @@ enum LaneMethod {
     Rosenbrock(ExponentialRosenbrock),
 }
 
-/// `method` over one chunk across the parcels in vector lanes: the same steps as
-/// [`scalar_chunk`], to 1e-13 of the terms each result is summed from (exponential Euler: 1e-14).
-/// In a uniform fluid `by_cell` is `None`; in a fluid per cell it holds (cell, parcel) for each
-/// lane, in cell order for exponential Euler, which steps each run of lanes of one cell under
-/// that cell's fluid, and in any order for the adaptive methods, whose lanes each take their own
-/// parcel's fluid.
+/// Which problem each lane of [`lanes_chunk`] has.
+#[derive(Clone, Copy)]
+enum LaneProblems<'c> {
+    /// A uniform fluid: parcel i in lane i, all under the one fluid.
+    Uniform,
+    /// A fluid per cell: (cell, parcel) for each lane, in cell order for exponential Euler, which
+    /// steps each run of lanes of one cell under that cell's fluid, and in any order for the
+    /// adaptive methods, whose lanes each take their own parcel's fluid.
+    Cells(&'c [(usize, usize)]),
+    /// Each parcel's own (parcel i in lane i): the adaptive methods only.
+    Given(&'c [Problem]),
+}
+
+/// `method` over one chunk across the parcels in vector lanes, each lane's problem from
+/// `problems`: the same steps as [`scalar_chunk`], to 1e-13 of the terms each result is summed
+/// from (exponential Euler: 1e-14).
 fn lanes_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     particles: &[[f64; 2]],
-    (frozen, by_cell): (&Frozen, Option<&[(usize, usize)]>),
+    (frozen, problems): (&Frozen, LaneProblems),
     method: LaneMethod,
     buffers: &mut batch::Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
-    // Lane i holds parcel `parcel(i)`, in the fluid of `cell(i)`: in a uniform fluid parcel i in
-    // cell 0.
-    let parcel = |i: usize| by_cell.map_or(i, |order| order[i].1);
-    let cell = |i: usize| by_cell.map_or(0, |order| order[i].0);
+    // Lane i holds parcel `parcel(i)`, in the fluid of `cell(i)` (cell 0: the uniform fluid).
+    let parcel = |i: usize| if let LaneProblems::Cells(order) = problems { order[i].1 } else { i };
+    let cell = |i: usize| if let LaneProblems::Cells(order) = problems { order[i].0 } else { 0 };
     let mut coefficients = [[0.0; CHUNK]; 6];
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
     let mut next_step = [0.0; CHUNK];
-    // The adaptive lanes in a fluid per cell: each lane its own parcel's fluid, in one batch.
-    let per_lane = by_cell.is_some() && matches!(method, LaneMethod::Rosenbrock(_));
+    // The adaptive lanes in a fluid that varies: each lane its own parcel's fluid, in one batch.
+    let per_lane = match problems {
+        LaneProblems::Uniform => false,
+        LaneProblems::Cells(_) => matches!(method, LaneMethod::Rosenbrock(_)),
+        LaneProblems::Given(_) => true,
+    };
     let mut fluids = [[0.0; CHUNK]; 6];
     for i in 0..n {
         let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
-        let problem = frozen.problem_in(p, cell(i));
+        let problem = match problems {
+            LaneProblems::Given(given) => given[i],
+            _ => frozen.problem_in(p, cell(i)),
+        };
         coefficients[0][i] = problem.drag.stokes_coefficient;
         coefficients[1][i] = problem.drag.reynolds_per_speed;
         coefficients[2][i] = problem.drag.inverse_mass;

@@ -100,8 +100,8 @@ impl Cloud {
                 let particle = Particle { radius: p[0], density: p[1] };
                 let v = Vec3::from(m.velocity);
                 let k = field.cell(&m.position);
-                let (fluid, a_f) = field.in_cell(k);
-                let c = Coupling::of(&particle, v, fluid, forces, a_f);
+                let (fluid, a_f) = field.at(&m.position);
+                let c = Coupling::of(&particle, v, &fluid, forces, a_f);
                 let mass = w * particle.mass();
                 s.mass += mass;
                 s.moment += mass * Vec3::from(m.position);
@@ -111,11 +111,15 @@ impl Cloud {
                 s.coupled += w * c.coupled;
                 s.coefficient += w * c.coefficient;
                 if cells > 0 {
+                    // A parcel is in one cell; its force on the gas goes to the cells it sees,
+                    // by the weights it sees them with.
                     by_cell.count[k] += 1.0;
                     by_cell.holdup[k] += n * mass;
-                    by_cell.force_coefficient[k] += n * w * c.coefficient;
-                    for (f, coupled) in by_cell.force_on_fluid[k].iter_mut().zip(c.coupled.iter()) {
-                        *f -= n * w * coupled;
+                    for (j, share) in field.shares(&m.position) {
+                        by_cell.force_coefficient[j] += share * (n * w * c.coefficient);
+                        for (f, coupled) in by_cell.force_on_fluid[j].iter_mut().zip(c.coupled.iter()) {
+                            *f -= share * (n * w * coupled);
+                        }
                     }
                 }
             }

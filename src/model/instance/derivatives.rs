@@ -165,10 +165,7 @@ impl Instance {
         let parcel = || {
             let i = parcel.expect("a per-parcel variable has a parcel");
             let m = cloud.motion_of(i);
-            let problem = self.with_field(|field| {
-                let (fluid, a_f) = field.at(&m.position);
-                Problem::new(&cloud.particle_of(i), fluid, &self.forces(), a_f)
-            });
+            let problem = self.with_field(|field| field.problem(&cloud.particle_of(i), m, &self.forces()));
             Rates::of(&problem, Vec3::from(m.velocity))
         };
         let mut sums = || *aggregates.get_or_insert_with(|| self.aggregates(cloud));

@@ -92,7 +92,7 @@ impl Instance {
         let m = cloud.motion_of(i);
         self.with_field(|field| {
             let (fluid, a_f) = field.at(&m.position);
-            Coupling::of(&cloud.particle_of(i), Vec3::from(m.velocity), fluid, &self.forces(), a_f)
+            Coupling::of(&cloud.particle_of(i), Vec3::from(m.velocity), &fluid, &self.forces(), a_f)
         })
     }
 

@@ -159,9 +159,11 @@ impl Balance {
     }
 
     /// The balance as the integrators read it: with the effective mass m_e = m + m_added, the
-    /// slip w = v − u_f obeys dw/dt = −(k/m_e)·w + a, a = ΣSu/m_e − a_f.
+    /// slip w = v − u_f obeys dw/dt = −(k/m_e)·w + a, a = ΣSu/m_e − a_f; the effects took the
+    /// fluid's acceleration `fluid_acceleration`, and `along` is the rate at which the fluid
+    /// velocity the particle sees changes (the same in a uniform fluid).
     #[inline]
-    pub fn finish(self, particle: &Particle, fluid_acceleration: Vec3) -> Linearised {
+    pub fn finish(self, particle: &Particle, fluid_acceleration: Vec3, along: Vec3) -> Linearised {
         let mut drag = self.drag;
         // g·1 is g to the bit, so gravity without buoyancy is unchanged by the factor.
         let mut specific = self.gravity.map_or_else(Vec3::zeros, |g| g * self.weight_factor);
@@ -174,7 +176,7 @@ impl Balance {
             specific /= 1.0 + ratio;
             drag.inverse_mass = 1.0 / (particle.mass() + mass);
         }
-        Linearised { drag, forcing: specific - fluid_acceleration }
+        Linearised { drag, forcing: specific - along }
     }
 }
 
@@ -313,10 +315,18 @@ impl Forces {
     /// (a_f \[m/s²\]) over the step, linearised as the module documentation says.
     #[inline]
     pub fn linearise(&self, particle: &Particle, fluid: &Fluid, fluid_acceleration: Vec3) -> Linearised {
-        let context = Context { particle, fluid, fluid_acceleration };
+        self.linearise_along(particle, fluid, fluid_acceleration, fluid_acceleration)
+    }
+
+    /// [`Forces::linearise`] where the fluid velocity the particle sees changes at another rate
+    /// than the fluid's own acceleration: in a fluid that varies in space, the effects take the
+    /// fluid's own, Du/Dt = ∂u/∂t + (u·∇)u (`own`), and the slip the rate along the particle's
+    /// path, ∂u/∂t + (v·∇)u (`along`).
+    pub fn linearise_along(&self, particle: &Particle, fluid: &Fluid, own: Vec3, along: Vec3) -> Linearised {
+        let context = Context { particle, fluid, fluid_acceleration: own };
         let mut balance = Balance::new(self.drag, particle, fluid);
         self.contribute(&context, &mut balance);
-        balance.finish(particle, fluid_acceleration)
+        balance.finish(particle, own, along)
     }
 
     /// The forces on `particle` in `fluid` that are not exchanged with the fluid \[N\]: its weight
