@@ -164,6 +164,20 @@ fn against_the_uniform_fluid(solver: &str, cells: &str) {
     }
 }
 
+/// Σ_k of the vector output `stem[k]` over `cells` cells, and Σ_k of its components' magnitudes
+/// (the scale its rounding is measured on).
+fn summed_over_cells(i: &mut Instance, stem: &str, cells: usize) -> ([f64; 3], f64) {
+    let (mut sum, mut scale) = ([0.0; 3], 0.0);
+    for k in 1..=cells {
+        let f = vector(i, &format!("{stem}[{k}]"));
+        for c in 0..3 {
+            sum[c] += f[c];
+            scale += f[c].abs();
+        }
+    }
+    (sum, scale)
+}
+
 /// The profile of `cloud_riser` in eight cells, the gas faster up the riser.
 const EIGHT_CELLS: &str = "[fluid.profile]\naxis = \"z\"\ncells = 8\n\
     velocity = [[0.0, 0.0, 0.1], [0.0, 0.0, 0.15], [0.01, 0.0, 0.2], [0.0, 0.0, 0.3], \
@@ -196,15 +210,7 @@ fn each_cell_sums_the_parcels_it_holds_and_the_cells_add_up_to_the_cloud() {
         let by_cell: f64 = (1..=8).map(|k| get(&mut i, &format!("cloud.force_coefficient[{k}]"))).sum();
         assert!(close(by_cell, coefficient, coefficient), "step {step}");
         let force = vector(&mut i, "cloud.force_on_fluid");
-        let mut sum = [0.0; 3];
-        let mut scale = 0.0;
-        for k in 1..=8 {
-            let f = vector(&mut i, &format!("cloud.force_on_fluid[{k}]"));
-            for c in 0..3 {
-                sum[c] += f[c];
-                scale += f[c].abs();
-            }
-        }
+        let (sum, scale) = summed_over_cells(&mut i, "cloud.force_on_fluid", 8);
         for c in 0..3 {
             assert!(close(sum[c], force[c], scale), "step {step}, {c}: {sum:?} against {force:?}");
         }
@@ -652,16 +658,8 @@ fn with_linear_interpolation_each_parcels_force_goes_to_the_two_cells_it_sees_by
     for step in 0..20 {
         run(&mut i, 1, 0.02);
         let total = vector(&mut i, "cloud.force_on_fluid");
-        let (mut sum, mut scale) = ([0.0; 3], 0.0);
-        let mut coefficient = 0.0;
-        for k in 1..=8 {
-            let f = vector(&mut i, &format!("cloud.force_on_fluid[{k}]"));
-            for c in 0..3 {
-                sum[c] += f[c];
-                scale += f[c].abs();
-            }
-            coefficient += get(&mut i, &format!("cloud.force_coefficient[{k}]"));
-        }
+        let (sum, scale) = summed_over_cells(&mut i, "cloud.force_on_fluid", 8);
+        let coefficient: f64 = (1..=8).map(|k| get(&mut i, &format!("cloud.force_coefficient[{k}]"))).sum();
         for c in 0..3 {
             assert!((sum[c] - total[c]).abs() <= 1e-12 * scale, "step {step}: {sum:?} against {total:?}");
         }

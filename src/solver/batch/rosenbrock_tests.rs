@@ -1,7 +1,9 @@
 //! The adaptive lanes (`rosenbrock`) against the scalar exponential Rosenbrock methods, across
 //! schemes, tolerances, drag laws, instruction sets, lengths and failures.
 
-use super::tests::{Cloud, GRAVITY, Lcg, air, largest_difference_by, random_cloud, relative, variants, water};
+use super::tests::{
+    Cloud, GRAVITY, Lcg, air, largest_difference_by, random_cloud, same_bits_or_close, variants, water,
+};
 use super::*;
 use crate::physics::effects::{Buoyancy, Gravity};
 use crate::physics::{Fluid, Forces, Particle as Sphere};
@@ -230,17 +232,15 @@ fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit()
                 let (p, v) = (&p, &v);
                 let mut scalar = method;
                 let (want, _) = scalar.advance(p, &start.state(i), 1e-2).unwrap();
-                let got = cloud.state(i);
+                same_bits_or_close(
+                    &cloud.state(i),
+                    &want,
+                    handed_over,
+                    1e-13,
+                    &format!("{law:?}, {method:?}, slip {v:?}"),
+                );
                 if handed_over {
-                    let bits = |s: &State| (s.position.map(f64::to_bits), s.velocity.map(f64::to_bits));
-                    assert_eq!(bits(&got), bits(&want), "{law:?}, {method:?}, slip {v:?}");
                     assert_eq!(next[i], scalar.next_step.unwrap_or(0.0), "{law:?}, slip {v:?}");
-                } else {
-                    for (a, b) in
-                        got.velocity.iter().chain(&got.position).zip(want.velocity.iter().chain(&want.position))
-                    {
-                        assert!(relative(*a, *b) <= 1e-13, "{law:?}, {method:?}, slip {v:?}: {got:?} vs {want:?}");
-                    }
                 }
             }
         }

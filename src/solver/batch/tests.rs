@@ -327,18 +327,23 @@ fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit()
             for (i, (p, v, handed_over)) in cases.iter().enumerate() {
                 let mut method = FixedStep::new(Scheme::ExponentialEuler, step);
                 let (want, _) = method.advance(p, &start.state(i), 1e-2).unwrap();
-                let got = cloud.state(i);
-                if *handed_over {
-                    let bits = |s: &State| (s.position.map(f64::to_bits), s.velocity.map(f64::to_bits));
-                    assert_eq!(bits(&got), bits(&want), "{law:?}, {step:?}, slip {v:?}: {got:?} vs {want:?}");
-                } else {
-                    for (a, b) in
-                        got.velocity.iter().chain(&got.position).zip(want.velocity.iter().chain(&want.position))
-                    {
-                        assert!(relative(*a, *b) <= 1e-14, "{law:?}, {step:?}, slip {v:?}: {got:?} vs {want:?}");
-                    }
-                }
+                let what = format!("{law:?}, {step:?}, slip {v:?}");
+                same_bits_or_close(&cloud.state(i), &want, *handed_over, 1e-14, &what);
             }
+        }
+    }
+}
+
+/// A particle's end state `got` from the lanes against the scalar method's `want`: the same
+/// bits where the lanes handed the particle over to the scalar method, else each component
+/// within `bound` (relative).
+pub(super) fn same_bits_or_close(got: &State, want: &State, handed_over: bool, bound: f64, what: &str) {
+    if handed_over {
+        let bits = |s: &State| (s.position.map(f64::to_bits), s.velocity.map(f64::to_bits));
+        assert_eq!(bits(got), bits(want), "{what}: {got:?} vs {want:?}");
+    } else {
+        for (a, b) in got.velocity.iter().chain(&got.position).zip(want.velocity.iter().chain(&want.position)) {
+            assert!(relative(*a, *b) <= bound, "{what}: {got:?} vs {want:?}");
         }
     }
 }
