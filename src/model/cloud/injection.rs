@@ -151,8 +151,10 @@ impl Feed<'_> {
             InjectionVelocity::Vector(spec) => vector(spec, self.velocity, seed, stream::INLET_VELOCITY, i),
             InjectionVelocity::FluidRelative(_) => {
                 let slip = Vec3::from(self.slip.expect("the slip is a parameter"));
-                let (fluid, a_f) = field.at(&position);
-                (fluid.velocity + a_f * time + slip).into()
+                // The gas at the inlet point at `time`: it changes there at ∂u/∂t, the rate a
+                // point at rest sees.
+                let (fluid, _, at_rest) = field.seen(&position, Some(&[0.0; 3]));
+                (fluid.velocity + at_rest * time + slip).into()
             }
         };
         let mass = Particle { radius, density }.mass();
@@ -219,8 +221,9 @@ pub(super) fn arrive(
 
 /// [`arrive`] of the parcel drawn as `(start, particle, weight)`, of `real` kilograms of
 /// particles, in a fluid interpolated between the cell centres: under the fluid it sees where it
-/// appears (the fluid velocity there at its time `time`, its change along the path frozen over
-/// the rest of the step), its momentum shared between the cells it sees there by their weights.
+/// appears (the fluid velocity there at its time `time`, changing along its path as it sees it
+/// there over the rest of the step), its momentum shared between the cells it sees there by
+/// their weights.
 fn arrive_interpolated(
     (start, particle, weight): (Motion, [f64; 2], f64),
     real: f64,
@@ -230,7 +233,10 @@ fn arrive_interpolated(
     boundary: Option<Boundary>,
 ) -> Result<Newcomer, SolveError> {
     let sphere = Particle { radius: particle[0], density: particle[1] };
-    let problem = frozen.field.problem(&sphere, &start, frozen.forces).later(time);
+    let mut problem = frozen.field.problem(&sphere, &start, frozen.forces);
+    // Up to `time` the gas at the inlet point changed at ∂u/∂t (the rate a point at rest sees).
+    let (.., at_rest) = frozen.field.seen(&start.position, Some(&[0.0; 3]));
+    problem.fluid_velocity += at_rest * time;
     let (mut end, stats) = start.advanced(&problem, template, frozen.h - time)?;
     let (fluid, ..) = frozen.field.seen(&start.position, None);
     let shares = frozen.field.shares(&start.position);
