@@ -59,9 +59,10 @@ pub enum BatchFluid<'a> {
         /// Its acceleration \[m/s²\].
         acceleration: [f64; 3],
     },
-    /// Each particle's own, per component, in slices of the batch length: a fluid given per cell,
-    /// each particle in its cell's. Only [`exponential_rosenbrock_in`] takes it (exponential
-    /// Euler's lanes step the particles of one fluid together, each cell's in turn).
+    /// Each particle's own, per component, in slices of the batch length: a fluid that varies in
+    /// space (given per cell, or interpolated between cells), each particle in the fluid it sees.
+    /// Only [`exponential_rosenbrock_in`] takes it (exponential Euler's lanes step the particles
+    /// of one fluid together, each cell's in turn).
     PerParticle {
         /// The fluid's velocity at each particle \[m/s\].
         velocity: [&'a [f64]; 3],
