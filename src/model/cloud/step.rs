@@ -754,7 +754,8 @@ fn lanes_chunk(
         LaneProblems::Cells(_) => matches!(method, LaneMethod::Rosenbrock(_)),
         LaneProblems::Given(_) => true,
     };
-    let mut fluids = [[0.0; CHUNK]; 6];
+    // (Only then: a uniform fluid's chunk does not clear these 12 KiB every step.)
+    let mut fluids = if per_lane { Some([[0.0; CHUNK]; 6]) } else { None };
     for i in 0..n {
         let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
         let problem = match problems {
@@ -766,7 +767,7 @@ fn lanes_chunk(
         coefficients[2][i] = problem.drag.inverse_mass;
         for c in 0..3 {
             coefficients[3 + c][i] = problem.forcing[c];
-            if per_lane {
+            if let Some(fluids) = &mut fluids {
                 (fluids[c][i], fluids[3 + c][i]) = (problem.fluid_velocity[c], problem.fluid_acceleration[c]);
             }
             position[c][i] = m.position[c];
@@ -777,14 +778,13 @@ fn lanes_chunk(
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
     let [px, py, pz] = &mut position;
     let [vx, vy, vz] = &mut velocity;
-    let [ux, uy, uz, ax, ay, az] = &fluids;
     // Each run of lanes of one fluid under that fluid (one run for the adaptive lanes).
     let mut steps = 0;
     let mut start = 0;
     while start < n {
         let end = if per_lane { n } else { (start..n).find(|&i| cell(i) != cell(start)).unwrap_or(n) };
         let lanes = start..end;
-        let fluid = if per_lane {
+        let fluid = if let Some([ux, uy, uz, ax, ay, az]) = &fluids {
             let velocity = [&ux[lanes.clone()], &uy[lanes.clone()], &uz[lanes.clone()]];
             BatchFluid::PerParticle {
                 velocity,
