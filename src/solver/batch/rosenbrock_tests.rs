@@ -2,11 +2,12 @@
 //! schemes, tolerances, drag laws, instruction sets, lengths and failures.
 
 use super::tests::{
-    Cloud, GRAVITY, Lcg, air, largest_difference_by, random_cloud, same_bits_or_close, variants, water,
+    Cloud, GRAVITY, Lcg, air, largest_difference_by, random_cloud, same_bits_or_close, sand_in_still_air, variants,
+    water,
 };
 use super::*;
 use crate::physics::effects::{Buoyancy, Gravity};
-use crate::physics::{Fluid, Forces, Particle as Sphere};
+use crate::physics::{Forces, Particle as Sphere};
 use crate::solver::RosenbrockScheme;
 
 impl Cloud {
@@ -204,12 +205,8 @@ fn a_particle_gets_the_same_bits_in_any_lane_of_any_batch_and_a_small_batch_the_
 
 #[test]
 fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit() {
-    let fluid = Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 };
-    let sphere = Sphere { radius: 50e-6, density: 2650.0 };
-    let gravity = Forces { gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
     for law in DragLaw::ALL {
-        let problem = Problem::new(&sphere, &fluid, &Forces { drag: law, ..gravity }, Vec3::zeros());
-        let no_forcing = Problem { forcing: Vec3::zeros(), ..problem };
+        let (problem, no_forcing) = sand_in_still_air(law);
         let cases = [
             (problem, Vec3::new(1.0, -2.0, 0.5), false),
             (no_forcing, Vec3::new(1e-300, 0.0, 0.0), true),

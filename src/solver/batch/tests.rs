@@ -293,15 +293,21 @@ fn every_variant_gives_the_same_bits() {
     }
 }
 
-#[test]
-fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit() {
-    // A still fluid, so that a slip of 1e-300 is representable as the velocity itself.
+/// The problem of a 50 µm sand grain under drag of `law`, gravity and buoyancy in still air (so
+/// that a slip of 1e-300 is representable as the velocity itself), and the same without forcing:
+/// the fast-path tests' particles.
+pub(super) fn sand_in_still_air(law: DragLaw) -> (Problem, Problem) {
     let fluid = Fluid { velocity: Vec3::zeros(), density: 1.2, viscosity: 1.8e-5 };
     let sphere = Sphere { radius: 50e-6, density: 2650.0 };
-    let gravity = Forces { gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
+    let forces = Forces { drag: law, gravity: Some(Gravity(GRAVITY)), buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
+    let problem = Problem::new(&sphere, &fluid, &forces, Vec3::zeros());
+    (problem, Problem { forcing: Vec3::zeros(), ..problem })
+}
+
+#[test]
+fn a_slip_outside_the_fast_path_of_the_norm_gets_the_scalar_result_bit_for_bit() {
     for law in DragLaw::ALL {
-        let problem = Problem::new(&sphere, &fluid, &Forces { drag: law, ..gravity }, Vec3::zeros());
-        let no_forcing = Problem { forcing: Vec3::zeros(), ..problem };
+        let (problem, no_forcing) = sand_in_still_air(law);
         let huge = if law == DragLaw::Stokes { 1e200 } else { 1e150 };
         let cases = [
             // (problem, velocity, whether the vector path must hand the lane over)
