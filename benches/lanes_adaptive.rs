@@ -9,7 +9,9 @@
 //! Exponential Euler takes 10 internal steps of 1 ms per communication step. The goal: the default
 //! method's step at most 5× exponential Euler's.
 //!
-//! `cargo bench --bench lanes_adaptive`
+//! `cargo bench --bench lanes_adaptive [-- [exprb43|exprb54s4] [--no-scalar]]`: a scheme's name
+//! keeps only its row (exponential Euler's is always measured); `--no-scalar` leaves out the
+//! scalar path, for quick A/B runs of the lanes.
 
 use std::time::Instant;
 
@@ -148,6 +150,9 @@ fn main() {
         batch::instruction_set()
     );
     println!();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let scalar_too = !args.iter().any(|a| a == "--no-scalar");
+    let schemes: Vec<&String> = args.iter().filter(|a| a.starts_with("exprb")).collect();
     let cloud = Cloud::new();
     let (euler, _) = measure(&cloud, None);
     println!(
@@ -159,9 +164,17 @@ fn main() {
         (RosenbrockScheme::Exprb43, 1e-6, "default at tolerance 1e-6 (exprb43)"),
         (RosenbrockScheme::Exprb54s4, 1e-9, "default at tolerance 1e-9 (exprb54s4)"),
     ] {
+        if !schemes.is_empty() && !schemes.iter().any(|s| name.contains(s.as_str())) {
+            continue;
+        }
         let method = ExponentialRosenbrock::new(scheme, tolerance);
         let (lanes, steps) = measure(&cloud, Some((method, true)));
-        let (scalar, _) = measure(&cloud, Some((method, false)));
-        println!("| {name} | {lanes:.1} | {steps:.2} | {:.2} | {scalar:.1} | {:.2} |", lanes / euler, scalar / lanes);
+        let ratio = lanes / euler;
+        if scalar_too {
+            let (scalar, _) = measure(&cloud, Some((method, false)));
+            println!("| {name} | {lanes:.1} | {steps:.2} | {ratio:.2} | {scalar:.1} | {:.2} |", scalar / lanes);
+        } else {
+            println!("| {name} | {lanes:.1} | {steps:.2} | {ratio:.2} | | |");
+        }
     }
 }

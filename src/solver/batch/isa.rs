@@ -80,22 +80,37 @@ pub(super) fn run<K: Kernel>(isa: Isa, kernel: &mut K) {
     }
 }
 
-/// [`run`] without an AVX-512 variant (an AVX-512 machine runs the AVX2 one): for a kernel so
-/// large that a third variant would cost more compile time than the wider vectors gain.
-pub(super) fn run_narrow<K: Kernel>(isa: Isa, kernel: &mut K) {
+/// Whether [`run_vector_only`] has a variant for `isa`: on x86-64 the AVX2 and AVX-512 ones, not
+/// the baseline; elsewhere the baseline (on aarch64 NEON is the baseline).
+pub(super) fn has_vector_variant(isa: Isa) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return isa != Isa::Baseline;
+    #[cfg(not(target_arch = "x86_64"))]
+    return isa == Isa::Baseline;
+}
+
+/// [`run`] for a kernel so large that three variants would cost more compile time than they
+/// gain: the x86-64 baseline variant (SSE2, for CPUs older than AVX2, about 2013) is the one
+/// left out, since AVX-512 runs the adaptive kernel 1.5× faster than AVX2 (`cargo bench --bench
+/// lanes_adaptive`), and a machine without AVX2 runs the scalar method instead.
+///
+/// # Panics
+///
+/// If `isa` is not available here or [`has_vector_variant`] says it has no variant.
+pub(super) fn run_vector_only<K: Kernel>(isa: Isa, kernel: &mut K) {
     assert!(isa.available(), "{} is not available on this machine", isa.name());
+    assert!(has_vector_variant(isa), "no {} variant of this kernel", isa.name());
     match isa {
+        #[cfg(target_arch = "x86_64")]
+        Isa::Baseline => unreachable!("checked above"),
+        #[cfg(not(target_arch = "x86_64"))]
         Isa::Baseline => kernel.run(),
-        // SAFETY: the machine has the variant's target features (checked above; AVX-512 F
-        // machines have AVX2 and FMA, which `Isa::available` checks for Avx2, not Avx512).
+        // SAFETY: the machine has the variant's target features (checked above).
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { run_avx2(kernel) },
+        // SAFETY: as above.
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx512 => {
-            assert!(Isa::Avx2.available(), "an AVX-512 machine without AVX2");
-            // SAFETY: checked just above.
-            unsafe { run_avx2(kernel) }
-        }
+        Isa::Avx512 => unsafe { run_avx512(kernel) },
     }
 }
 

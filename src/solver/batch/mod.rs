@@ -27,7 +27,7 @@ mod rosenbrock;
 use super::adaptive::MAX_STEPS;
 use super::{ExponentialRosenbrock, FixedStep, Method, Problem, Scheme, SolveError, State};
 use crate::physics::{DragLaw, DragModel, Vec3};
-use isa::{Isa, detected, run, run_narrow};
+use isa::{Isa, detected, has_vector_variant, run, run_vector_only};
 use kernel::{Capped, EulerPass, Pass, SchillerNaumann, Stokes, WIDTH};
 
 /// The per-particle constants of one communication step, structure of arrays; every slice has the
@@ -253,7 +253,8 @@ fn batch_length(problem: &BatchProblem, state: &BatchState, more: &[usize]) -> u
 /// rounding (see `rosenbrock`'s module documentation). `next_step` holds each particle's step
 /// to try first (0: none yet, the scalar driver's first guess), and on return the one to try
 /// next time, as `method.next_step` would; `method.next_step` itself is not used. A batch of
-/// fewer than half a group of lanes (8 particles) runs the scalar method, to the bit.
+/// fewer than half a group of lanes (8 particles) runs the scalar method, to the bit, and so
+/// does every batch on an x86-64 CPU without AVX2 (the lanes have no variant for it).
 ///
 /// Returns the accepted internal steps of all particles together. On an error, returns the
 /// lowest index of a particle whose scalar integration fails, with that error, and leaves every
@@ -295,7 +296,7 @@ fn exponential_rosenbrock_on(
     backup.extend_from_slice(next_step);
     fallback.clear();
     let mut accepted = 0;
-    if interval > 0.0 && interval.is_finite() && n >= rosenbrock::FEWEST {
+    if interval > 0.0 && interval.is_finite() && n >= rosenbrock::FEWEST && has_vector_variant(isa) {
         let settings = rosenbrock::Settings {
             scheme: method.scheme,
             tolerance: method.tolerance,
@@ -311,7 +312,7 @@ fn exponential_rosenbrock_on(
             each: &mut each[..],
             accepted: 0,
         };
-        run_narrow(isa, &mut pass);
+        run_vector_only(isa, &mut pass);
         accepted = pass.accepted;
     } else {
         // Nothing for the lanes: too few particles to fill them (the scalar method's bits), or an

@@ -147,7 +147,7 @@ fn the_capped_law_follows_the_scalar_method_to_1e_13_on_either_side_of_its_jump(
 
 #[test]
 fn every_variant_gives_the_same_bits() {
-    let available = variants();
+    let (vector, other): (Vec<Isa>, Vec<Isa>) = variants().into_iter().partition(|&isa| has_vector_variant(isa));
     let mut rng = Lcg(43);
     for law in DragLaw::ALL {
         for method in methods() {
@@ -160,9 +160,27 @@ fn every_variant_gives_the_same_bits() {
                 }
                 (c.bits(), next.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
             };
-            let reference = run(Isa::Baseline);
-            for &isa in &available[1..] {
-                assert!(run(isa) == reference, "{} differs from the baseline ({law:?}, {method:?})", isa.name());
+            let Some((&first, rest)) = vector.split_first() else {
+                panic!("no variant of the adaptive lanes runs on this machine");
+            };
+            let reference = run(first);
+            for &isa in rest {
+                assert!(run(isa) == reference, "{} differs from {} ({law:?}, {method:?})", isa.name(), first.name());
+            }
+            // A variant without lanes (the x86-64 baseline) runs the scalar method, particle by
+            // particle, to the bit.
+            for &isa in &other {
+                let mut want = cloud.clone();
+                let mut want_next = vec![0.0; cloud.len()];
+                for _ in 0..5 {
+                    for (i, next) in want_next.iter_mut().enumerate() {
+                        let (end, _) = scalar_end(&cloud, &method, next, i, &want.state(i), 1e-2);
+                        want.set_state(i, &end);
+                    }
+                }
+                let got = run(isa);
+                let want = (want.bits(), want_next.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+                assert!(got == want, "{} differs from the scalar method ({law:?}, {method:?})", isa.name());
             }
         }
     }

@@ -82,6 +82,14 @@ impl Cloud {
         }
     }
 
+    /// Sets particle `i`'s state.
+    pub(super) fn set_state(&mut self, i: usize, state: &State) {
+        for k in 0..3 {
+            self.position[k][i] = state.position[k];
+            self.velocity[k][i] = state.velocity[k];
+        }
+    }
+
     pub(super) fn batch_problem(&self) -> BatchProblem<'_> {
         BatchProblem {
             law: self.law,
