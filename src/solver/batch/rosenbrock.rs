@@ -572,10 +572,14 @@ impl Scheme for Exprb54s4 {
         let m4 = v3(|k, l| -60.0 * d3[k][l] + (500.0 / 27.0) * d4[k][l]);
         let e3 = v3(|k, l| -64.0 * d2[k][l] + 26.0 * d3[k][l] - (250.0 / 81.0) * d4[k][l]);
         let e4 = v3(|k, l| 60.0 * d2[k][l] - (195.0 / 8.0) * d3[k][l] + (625.0 / 216.0) * d4[k][l]);
-        let ap = |j: usize, v: &V3<W>| at.apply(&pa[j], &pc[j], v);
-        let (p0f, p2m3, p3m4) = (ap(0, f0), ap(2, &m3), ap(3, &m4));
-        let (p1f, p3m3, p4m4) = (ap(1, f0), ap(3, &m3), ap(4, &m4));
-        let (p2e3, p3e4, p3e3, p4e4) = (ap(2, &e3), ap(3, &e4), ap(3, &e3), ap(4, &e4));
+        // (Calls, not a closure: LLVM leaves a closure called ten times out of line, where it
+        // runs without the variant's target features: 12 % of the kernel's time.)
+        let (p0f, p2m3, p3m4) =
+            (at.apply(&pa[0], &pc[0], f0), at.apply(&pa[2], &pc[2], &m3), at.apply(&pa[3], &pc[3], &m4));
+        let (p1f, p3m3, p4m4) =
+            (at.apply(&pa[1], &pc[1], f0), at.apply(&pa[3], &pc[3], &m3), at.apply(&pa[4], &pc[4], &m4));
+        let (p2e3, p3e4) = (at.apply(&pa[2], &pc[2], &e3), at.apply(&pa[3], &pc[3], &e4));
+        let (p3e3, p4e4) = (at.apply(&pa[3], &pc[3], &e3), at.apply(&pa[4], &pc[4], &e4));
         Trial {
             dw: v3(|k, l| h[l] * (p0f[k][l] + p2m3[k][l] + p3m4[k][l])),
             dx: v3(|k, l| h[l] * w0[k][l] + h[l] * h[l] * (p1f[k][l] + p3m3[k][l] + p4m4[k][l])),
