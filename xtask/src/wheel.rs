@@ -49,7 +49,8 @@ pub fn build(host: Platform, tools: &Toolchain, libraries: &Path, out: &Path) ->
     // From the target directory, for the reason platform::cargo gives (zig's relative paths).
     let target = target_dir();
     cmd.current_dir(&target)
-        .args(["build", "--quiet", "--release", "--manifest-path"])
+        // The wheel profile (Cargo.toml says why).
+        .args(["build", "--quiet", "--profile", "wheel", "--manifest-path"])
         .arg(root().join("cli/Cargo.toml"))
         .arg("--out")
         .arg(out)
