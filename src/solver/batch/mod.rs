@@ -16,6 +16,11 @@
 //! IEEE operations and bit operations (no fused multiply-add: LLVM never contracts without
 //! fast-math), every variant gives the same bits.
 //!
+//! The adaptive lanes (`rosenbrock`, [`exponential_rosenbrock_in`]) are compiled twice on x86-64,
+//! for AVX-512 and AVX2, which give the same bits; a CPU without AVX2 (older than about 2013) runs
+//! the scalar method for them, which agrees with the lanes to rounding. Elsewhere (aarch64) they
+//! are compiled once, for the baseline.
+//!
 //! Lanes the vector path does not reproduce faithfully are recomputed with the scalar method from
 //! their start state: a slip whose sum of squares is outside the norm's fast path (1e-290, 1e290)
 //! and not zero, and any non-finite result. The scalar method then also gives the error, if any.

@@ -34,7 +34,9 @@ use crate::physics::DragLaw;
 /// loop has independent vectors to overlap. `cargo bench --bench lanes_adaptive` on AVX2, exprb43
 /// at 1e-6 and exprb54s4 at 1e-9: 8 lanes 154 and 180 ns per particle-step, 16 lanes 111 and
 /// 166 (32 lanes, with a kernel per drag law: 109 and 158); the release build of the crate took
-/// 51 s with 8 lanes and 62 s with 16, against 24 s without this kernel.
+/// 51 s with 8 lanes and 62 s with 16, against 24 s without this kernel. On an AVX-512 machine
+/// (2026-12-25), 32 lanes against 16 gave 0.67–0.86× for exprb43 but 0.82–1.11× for exprb54s4,
+/// for 40 % more compile time: not taken.
 pub(super) const LANES: usize = 16;
 /// The smallest batch the lanes take: a smaller one goes to the scalar method whole, since idle
 /// lanes cost as much as busy ones (and a second, narrower group would double the kernel's
