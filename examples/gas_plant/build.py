@@ -10,6 +10,12 @@ only the finished ``.fmu`` is moved to the output folder (default ``target/fmu/`
 (``binaries/linux64/RiserGas.so``): no compiler is needed. The FMU runs ``riser_gas.py`` in the Python
 of the process that loads it (fmpy's or libcosimpy's), with pythonfmu's own Python files packed in
 ``resources/``.
+
+pythonfmu 0.7.0 writes ``ModelStructure/Outputs`` but no ``InitialUnknowns``, which FMI 2.0 (section
+2.2.8) requires to list every output whose ``initial`` is ``approx`` or ``calculated`` and every
+calculated parameter; ``fmpy validate`` refuses the FMU for it. :func:`add_initial_unknowns` writes that
+list into the built FMU, each entry without ``dependencies`` (the standard's "depends on every known",
+the safe claim for a model whose dependencies pythonfmu does not know).
 """
 
 from __future__ import annotations
@@ -21,6 +27,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parents[1]
@@ -46,11 +54,50 @@ def build_pythonfmu(files: dict[str, str], script: str, name: str, out_dir: path
         built = work / "fmu" / f"{name}.fmu"
         if done.returncode != 0 or not built.is_file():
             raise RuntimeError(f"pythonfmu build failed (exit {done.returncode}):\n{done.stdout}{done.stderr}")
+        add_initial_unknowns(built)
         target = out_dir / f"{name}.fmu"
         partial = out_dir / f".{name}.fmu.{os.getpid()}"
         shutil.copyfile(built, partial)
         os.replace(partial, target)
     return target
+
+
+def initial_unknowns(description: ET.Element) -> list[int]:
+    """The 1-based indices (into ``ModelVariables``) that FMI 2.0 requires in ``InitialUnknowns`` for a
+    Co-Simulation model: outputs whose ``initial`` is not ``exact`` (an output's default is
+    ``calculated``) and calculated parameters."""
+    indices = []
+    for index, variable in enumerate(description.find("ModelVariables").iter("ScalarVariable"), start=1):
+        causality = variable.get("causality", "local")
+        if (causality == "output" and variable.get("initial", "calculated") != "exact") \
+                or causality == "calculatedParameter":
+            indices.append(index)
+    return indices
+
+
+def add_initial_unknowns(fmu: pathlib.Path) -> None:
+    """Rewrites `fmu` in place with ``ModelStructure/InitialUnknowns`` (:func:`initial_unknowns`) after
+    its ``Outputs``; every other entry of the archive is copied unchanged, in its order."""
+    with zipfile.ZipFile(fmu) as archive:
+        entries = [(info, archive.read(info)) for info in archive.infolist()]
+    rewritten = []
+    for info, data in entries:
+        if info.filename == "modelDescription.xml":
+            description = ET.fromstring(data)
+            structure = description.find("ModelStructure")
+            if structure.find("InitialUnknowns") is not None:
+                raise RuntimeError(f"{fmu}: already has InitialUnknowns (a pythonfmu that writes them: drop this step)")
+            indices = initial_unknowns(description)
+            if indices:  # the schema wants at least one Unknown in an InitialUnknowns
+                unknowns = ET.SubElement(structure, "InitialUnknowns")
+                for index in indices:
+                    ET.SubElement(unknowns, "Unknown", index=str(index))
+            ET.indent(description)
+            data = ET.tostring(description, encoding="UTF-8", xml_declaration=True)
+        rewritten.append((info, data))
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
+        for info, data in rewritten:
+            archive.writestr(info, data)
 
 
 def build_fmu(out_dir: pathlib.Path | str = DEFAULT_OUT) -> pathlib.Path:

@@ -27,12 +27,14 @@ from __future__ import annotations
 import math
 import pathlib
 import tomllib
+import xml.etree.ElementTree as ET
 
 import libcosimpy  # noqa: F401  (a requirement: fail, not skip, without it)
 import numpy as np
 import pytest
 import pythonfmu  # noqa: F401
 from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
@@ -44,6 +46,7 @@ SYSTEM = REPO / "examples" / "gas_plant" / "OspSystemStructure.xml"
 G = 9.80665
 
 riser_example = load_example("coupled_riser")
+gas_build = load_example("gas_plant/build", "gas_plant_build")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -107,6 +110,25 @@ def example(tmp_path_factory):
         assert (out / f"{name}.csv").is_file(), name
     assert (out / "coupled_riser.png").stat().st_size > 50_000
     return out, riser_example.FMU_DIR / "RiserGas.fmu", riser_example.FMU_DIR / "CoupledRiserCloud.fmu"
+
+
+def test_initial_unknowns_are_the_outputs_not_exact_and_the_calculated_parameters():
+    """FMI 2.0's InitialUnknowns of a Co-Simulation model, on a description that has each kind: an output
+    without initial (calculated by default), outputs that are approx, calculated and exact, a calculated
+    parameter, a parameter, an input and a local."""
+    kinds = [("parameter", None), ("output", None), ("input", None), ("output", "exact"), ("output", "approx"),
+             ("calculatedParameter", None), ("local", None), ("output", "calculated")]
+    variables = "".join(f'<ScalarVariable name="v{i}" causality="{c}"' + (f' initial="{init}"' if init else "")
+                        + "><Real/></ScalarVariable>" for i, (c, init) in enumerate(kinds))
+    description = ET.fromstring(f"<fmiModelDescription><ModelVariables>{variables}</ModelVariables>"
+                                "<ModelStructure/></fmiModelDescription>")
+    assert gas_build.initial_unknowns(description) == [2, 5, 6, 8]
+
+
+def test_gas_fmu_passes_fmpy_validate(example):
+    """pythonfmu 0.7.0 writes no InitialUnknowns; the build adds them, so fmpy's validation finds nothing."""
+    _, gas_fmu, _ = example
+    assert validate_fmu(str(gas_fmu)) == []
 
 
 def test_gas_fmu_alone_reaches_the_fan_operating_point(example):

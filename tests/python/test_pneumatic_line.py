@@ -29,6 +29,7 @@ import numpy as np
 import pytest
 import pythonfmu  # noqa: F401
 from fmpy import read_model_description
+from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
@@ -144,6 +145,14 @@ def example(tmp_path_factory):
         assert (out / f"{name}.csv").is_file(), name
     assert (out / "pneumatic_line.png").stat().st_size > 50_000
     return out
+
+
+def test_gas_fmus_pass_fmpy_validate(example):
+    """Every gas FMU the example built (one per K) has the InitialUnknowns pythonfmu leaves out
+    (examples/gas_plant/build.py adds them): fmpy's validation finds nothing."""
+    for cells in line_example.Settings.quick().cells:
+        fmu = line_example.FMU_DIR / f"PneumaticLine{cells}.fmu"
+        assert validate_fmu(str(fmu)) == [], fmu.name
 
 
 def test_scene_and_gas_agree_on_the_line(example):
