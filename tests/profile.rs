@@ -113,9 +113,9 @@ fn cloud_riser(fluid: &str) -> String {
 
 #[test]
 fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
-    // With the default method (its lanes take the one cell's fluid as each lane's own), with
-    // exponential Euler (its lanes one run of one cell), and with dopri5 (the one-particle
-    // integration in both).
+    // With the default method and exponential Euler (their lanes take the one cell's fluid as
+    // each lane's own, which gives the bits of the fluid all lanes share), and with dopri5 (the
+    // one-particle integration in both).
     for method in ["exponential_rosenbrock", "exponential_euler", "dopri5"] {
         against_the_uniform_fluid(&format!("[solver]\nmethod = \"{method}\"\n"), "cells = 1\n");
     }
@@ -123,9 +123,9 @@ fn one_cell_gives_the_uniform_fluid_bit_for_bit() {
 
 #[test]
 fn linear_interpolation_between_equal_cells_gives_the_uniform_fluid_bit_for_bit() {
-    // The default method runs in lanes in both; exponential Euler runs its lanes in the uniform
-    // fluid but parcel by parcel when interpolated, so the two differ by the lanes' rounding.
-    for method in ["exponential_rosenbrock", "dopri5", "velocity_verlet"] {
+    // The default method and exponential Euler run in lanes in both, each lane under the fluid
+    // its parcel sees when interpolated; dopri5 and velocity Verlet parcel by parcel.
+    for method in ["exponential_rosenbrock", "exponential_euler", "dopri5", "velocity_verlet"] {
         against_the_uniform_fluid(
             &format!("[solver]\nmethod = \"{method}\"\n"),
             "cells = 5\ninterpolation = \"linear\"\n",
@@ -548,6 +548,23 @@ fn in_a_gas_per_cell_the_lanes_move_each_parcel_as_it_moves_alone() {
         }
         assert!(cells_crossed >= 1, "{method}: the parcels crossed out of cell 2");
     }
+    polydisperse_lanes_against_each_parcel_alone("cell");
+}
+
+#[test]
+fn with_linear_interpolation_the_lanes_move_each_parcel_as_it_moves_alone() {
+    polydisperse_lanes_against_each_parcel_alone("linear");
+}
+
+/// A polydisperse cloud of 60 parcels rising through the cells of `riser_in_cells` (by
+/// `interpolation`), whose gases accelerate each their own way, against each of its parcels
+/// alone (a cloud of one parcel runs the one-particle integration), after every step: the lanes
+/// of exponential Euler and of the default method, each lane under its own parcel's gas.
+fn polydisperse_lanes_against_each_parcel_alone(interpolation: &str) {
+    let riser_in_cells = |method: &str, cloud: &str| {
+        riser_in_cells(method, cloud)
+            .replace("cells = 8\n", &format!("cells = 8\ninterpolation = \"{interpolation}\"\n"))
+    };
     let cloud = "count = 60\nparcel_size = 1e3\nseed = 7\n\
                  radius = { lognormal = { median = 40e-6, geometric_std = 1.5 } }\ndensity = 2650.0\n\
                  initial_position = { box = { min = [-0.05, -0.05, 0.6], max = [0.05, 0.05, 1.2] } }\n\
@@ -586,7 +603,7 @@ fn in_a_gas_per_cell_the_lanes_move_each_parcel_as_it_moves_alone() {
                     );
                     assert!(
                         close(stem, got, want, 1e-13),
-                        "{method}, step {step}, parcel {}: {stem} {got:?} vs {want:?}",
+                        "{method}, {interpolation}, step {step}, parcel {}: {stem} {got:?} vs {want:?}",
                         p + 1
                     );
                     worst = (0..3).fold(worst, |m, c| m.max((got[c] - want[c]).abs() / scale(stem, want)));
@@ -594,11 +611,17 @@ fn in_a_gas_per_cell_the_lanes_move_each_parcel_as_it_moves_alone() {
             }
             // An adaptive step decided differently within rounding of the tolerance would change
             // the count by one; none does here.
-            assert_eq!(get_integer(&mut many, "solver.steps"), steps, "{method}, step {step}");
+            assert_eq!(get_integer(&mut many, "solver.steps"), steps, "{method}, {interpolation}, step {step}");
         }
-        assert_eq!(get_integer(&mut many, "cloud.escaped_count"), 0, "{method}: the parcels stay in the riser");
-        assert!(crossings >= 5, "{method}: parcels crossed faces in {crossings} steps");
-        println!("{method}: a polydisperse cloud's lanes through the cells against each parcel alone: {worst:.1e}");
+        assert_eq!(
+            get_integer(&mut many, "cloud.escaped_count"),
+            0,
+            "{method}, {interpolation}: the parcels stay in the riser"
+        );
+        assert!(crossings >= 5, "{method}, {interpolation}: parcels crossed faces in {crossings} steps");
+        println!(
+            "{method}, {interpolation}: a polydisperse cloud's lanes through the cells against each parcel alone: {worst:.1e}"
+        );
     }
 }
 

@@ -177,13 +177,15 @@ fn slab(profile: &Profile, k: usize) -> CloudDomain {
 /// the step `frozen` describes (its field per cell), to the step's end, by `template`'s method
 /// with the parcel's memory, switching the fluid where it crosses a cell face. Every leg but the
 /// last goes to `ledger` with its cell; the caller keeps the last as it is, or hands it to the
-/// walls.
+/// walls. `first`: where the first leg's integration (from `start` to the step's end in the
+/// start's cell) ends and its accepted steps, when the caller has it already (the vector lanes
+/// do), so that it is not integrated twice.
 pub(super) fn advance(
     start: Motion,
     particle: &[f64; 2],
     frozen: &Frozen,
     (profile, template): (&Profile, Integrator),
-    begin: f64,
+    (begin, mut first): (f64, Option<(Motion, u64)>),
     ledger: &mut impl FnMut(usize, Leg),
 ) -> Result<Passage, SolveError> {
     let (axis, h) = (profile.axis, frozen.h);
@@ -195,8 +197,11 @@ pub(super) fn advance(
         // would turn a fluid velocity of -0 into +0), so that one cell gives its bits.
         let problem = if t > 0.0 { frozen.problem_in(particle, k).later(t) } else { frozen.problem_in(particle, k) };
         let rest = h - t;
-        let (end, stats) = from.advanced(&problem, template, rest)?;
-        steps += stats.accepted;
+        let (end, accepted) = match first.take() {
+            Some(done) => done,
+            None => from.advanced(&problem, template, rest).map(|(end, stats)| (end, stats.accepted))?,
+        };
+        steps += accepted;
         let (lo, hi) = profile.bounds(k);
         let x = end.position[axis];
         let passage = Passage { start: from, begin: t, problem, end, cell: k, steps };

@@ -194,7 +194,7 @@ pub(super) fn arrive(
     }
     let (mut end, steps, problem, (leg_start, leg_begin, cell)) = match frozen.field {
         FluidField::Cells { profile, .. } => {
-            let p = cells::advance(start, &particle, frozen, (profile, template), time, &mut ledger)?;
+            let p = cells::advance(start, &particle, frozen, (profile, template), (time, None), &mut ledger)?;
             (p.end, p.steps, p.problem, (p.start, p.begin, Some(p.cell)))
         }
         FluidField::Uniform { .. } => {

@@ -72,8 +72,8 @@ struct ChunkBuffers {
     fates: Vec<(usize, Fate)>,
     /// In a fluid per cell: the momentum the chunk's parcels took from each cell's gas.
     taken: Vec<[f64; 3]>,
-    /// In a fluid per cell, in lanes: (cell, parcel) of the chunk's parcels, in cell order.
-    by_cell: Vec<(usize, usize)>,
+    /// In a fluid per cell, in lanes: the cell of each of the chunk's parcels at the step's start.
+    cells: Vec<usize>,
     /// In an interpolated fluid: each parcel's problem over the step.
     problems: Vec<Problem>,
 }
@@ -578,19 +578,19 @@ fn cells_chunk(
     for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
         let (p, real) = (&chunk.particles[j], chunk.real_mass(j));
         let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
-        let passage = cells::advance(*before, p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
+        let passage =
+            cells::advance(*before, p, frozen, (profile, template), (0.0, None), &mut ledger).map_err(|e| (j, e))?;
         steps += passage.steps;
         *m = finish(j, &passage, (template, frozen.h), boundary, &mut ledger, fates);
     }
     Ok(steps)
 }
 
-/// `method` over one chunk in a fluid per cell, in vector lanes, each parcel under its cell's
-/// fluid: exponential Euler steps the parcels of each cell together (its lanes all take the same
-/// steps), the adaptive methods take each parcel into a lane with its own cell's fluid. A parcel
-/// that ends the step in another cell than it began in is stepped again through the cells
-/// (`cells.rs`), from its start, so that its crossing is located as [`cells_chunk`] locates it.
-/// The rest as there.
+/// `method` over one chunk in a fluid per cell, in vector lanes, each parcel in a lane with its
+/// own cell's fluid (exponential Euler's lanes all take the same steps, the adaptive methods'
+/// each its own). A parcel that ends the step in another cell than it began in goes on through
+/// the cells (`cells.rs`) from the lanes' end of its first leg, so that its crossing is located as
+/// [`cells_chunk`] locates it. The rest as there.
 fn cells_lanes_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     chunk: &CellChunk,
@@ -600,15 +600,12 @@ fn cells_lanes_chunk(
     boundary: Option<Boundary>,
     buffers: &mut ChunkBuffers,
 ) -> Result<u64, (usize, SolveError)> {
-    let ChunkBuffers { lanes, fates, taken, by_cell, .. } = buffers;
+    let ChunkBuffers { lanes, fates, taken, cells, .. } = buffers;
     taken.clear();
     taken.resize(profile.cells, [0.0; 3]);
-    by_cell.clear();
-    by_cell.extend(old.iter().enumerate().map(|(j, m)| (profile.cell_of(m.position[profile.axis]), j)));
-    if let LaneMethod::Euler(_) = method {
-        by_cell.sort_unstable();
-    }
-    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, LaneProblems::Cells(by_cell)), method, lanes)?;
+    cells.clear();
+    cells.extend(old.iter().map(|m| profile.cell_of(m.position[profile.axis])));
+    let mut steps = lanes_chunk((old, new), chunk.particles, (frozen, LaneProblems::Cells(cells)), method, lanes)?;
     // The steps the lanes took with parcel j: all the same in exponential Euler's.
     let each = steps / old.len().max(1) as u64;
     let lane_steps = |j: usize| match method {
@@ -628,8 +625,11 @@ fn cells_lanes_chunk(
             continue;
         }
         let passage = if crossed {
-            let passage =
-                cells::advance(old[j], p, frozen, (profile, template), 0.0, &mut ledger).map_err(|e| (j, e))?;
+            // The lanes' step is the first leg's integration (to rounding): from there on the
+            // one-particle path locates the crossing and integrates the rest.
+            let first = Some((m, lane_steps(j)));
+            let passage = cells::advance(old[j], p, frozen, (profile, template), (0.0, first), &mut ledger)
+                .map_err(|e| (j, e))?;
             steps = steps - lane_steps(j) + passage.steps;
             passage
         } else {
@@ -643,8 +643,8 @@ fn cells_lanes_chunk(
 
 /// `template` over one chunk in a fluid interpolated between the cell centres (`"linear"`):
 /// each parcel under the fluid it sees at the step's start, the change of the fluid velocity along
-/// its path frozen over the step ([`FluidField::problem`]); in vector lanes with the adaptive
-/// methods (`method`), else parcel by parcel. The fluid seen varies continuously, so no crossing
+/// its path frozen over the step ([`FluidField::problem`]); in vector lanes, each lane with its
+/// own parcel's fluid, where `method` says so, else parcel by parcel. The fluid seen varies continuously, so no crossing
 /// is located. The momentum each leg takes goes to the cells the parcel saw at the step's start,
 /// by the weights it saw them with. Those that end outside the domain go through the walls, as in
 /// [`cells_chunk`].
@@ -664,10 +664,10 @@ fn linear_chunk(
     problems.clear();
     problems.extend(old.iter().zip(chunk.particles).map(|(m, p)| frozen.field.problem(&sphere(p), m, frozen.forces)));
     let steps = match method {
-        Some(method @ LaneMethod::Rosenbrock(_)) => {
+        Some(method) => {
             lanes_chunk((old, new), chunk.particles, (frozen, LaneProblems::Given(problems)), method, lanes)?
         }
-        _ => {
+        None => {
             let mut steps = 0;
             for (j, (m, before)) in new.iter_mut().zip(old).enumerate() {
                 let (after, stats) = before.advanced(&problems[j], template, frozen.h).map_err(|e| (j, e))?;
@@ -722,11 +722,9 @@ enum LaneMethod {
 enum LaneProblems<'c> {
     /// A uniform fluid: parcel i in lane i, all under the one fluid.
     Uniform,
-    /// A fluid per cell: (cell, parcel) for each lane, in cell order for exponential Euler, which
-    /// steps each run of lanes of one cell under that cell's fluid, and in any order for the
-    /// adaptive methods, whose lanes each take their own parcel's fluid.
-    Cells(&'c [(usize, usize)]),
-    /// Each parcel's own (parcel i in lane i): the adaptive methods only.
+    /// A fluid per cell: the cell of each parcel, whose fluid its lane takes.
+    Cells(&'c [usize]),
+    /// Each parcel's own (parcel i in lane i).
     Given(&'c [Problem]),
 }
 
@@ -741,26 +739,19 @@ fn lanes_chunk(
     buffers: &mut batch::Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = old.len();
-    // Lane i holds parcel `parcel(i)`, in the fluid of `cell(i)` (cell 0: the uniform fluid).
-    let parcel = |i: usize| if let LaneProblems::Cells(order) = problems { order[i].1 } else { i };
-    let cell = |i: usize| if let LaneProblems::Cells(order) = problems { order[i].0 } else { 0 };
     let mut coefficients = [[0.0; CHUNK]; 6];
     let mut position = [[0.0; CHUNK]; 3];
     let mut velocity = [[0.0; CHUNK]; 3];
     let mut next_step = [0.0; CHUNK];
-    // The adaptive lanes in a fluid that varies: each lane its own parcel's fluid, in one batch.
-    let per_lane = match problems {
-        LaneProblems::Uniform => false,
-        LaneProblems::Cells(_) => matches!(method, LaneMethod::Rosenbrock(_)),
-        LaneProblems::Given(_) => true,
-    };
-    // (Only then: a uniform fluid's chunk does not clear these 12 KiB every step.)
-    let mut fluids = if per_lane { Some([[0.0; CHUNK]; 6]) } else { None };
+    // A fluid that varies: each lane its own parcel's fluid. (Only then: a uniform fluid's chunk
+    // does not clear these 12 KiB every step.)
+    let mut fluids = if let LaneProblems::Uniform = problems { None } else { Some([[0.0; CHUNK]; 6]) };
     for i in 0..n {
-        let (m, p) = (&old[parcel(i)], &particles[parcel(i)]);
+        let (m, p) = (&old[i], &particles[i]);
         let problem = match problems {
             LaneProblems::Given(given) => given[i],
-            _ => frozen.problem_in(p, cell(i)),
+            LaneProblems::Cells(cells) => frozen.problem_in(p, cells[i]),
+            LaneProblems::Uniform => frozen.problem_in(p, 0),
         };
         coefficients[0][i] = problem.drag.stokes_coefficient;
         coefficients[1][i] = problem.drag.reynolds_per_speed;
@@ -778,52 +769,41 @@ fn lanes_chunk(
     let [stokes, reynolds, inverse_mass, fx, fy, fz] = &coefficients;
     let [px, py, pz] = &mut position;
     let [vx, vy, vz] = &mut velocity;
-    // Each run of lanes of one fluid under that fluid (one run for the adaptive lanes).
-    let mut steps = 0;
-    let mut start = 0;
-    while start < n {
-        let end = if per_lane { n } else { (start..n).find(|&i| cell(i) != cell(start)).unwrap_or(n) };
-        let lanes = start..end;
-        let fluid = if let Some([ux, uy, uz, ax, ay, az]) = &fluids {
-            let velocity = [&ux[lanes.clone()], &uy[lanes.clone()], &uz[lanes.clone()]];
-            BatchFluid::PerParticle {
-                velocity,
-                acceleration: [&ax[lanes.clone()], &ay[lanes.clone()], &az[lanes.clone()]],
-            }
-        } else {
-            let (fluid, a_f) = frozen.field.in_cell(cell(start));
-            BatchFluid::Uniform { velocity: fluid.velocity.into(), acceleration: a_f.into() }
-        };
-        let problem = BatchProblem {
-            law: frozen.forces.drag,
-            stokes_coefficient: &stokes[lanes.clone()],
-            reynolds_per_speed: &reynolds[lanes.clone()],
-            inverse_mass: &inverse_mass[lanes.clone()],
-            forcing: [&fx[lanes.clone()], &fy[lanes.clone()], &fz[lanes.clone()]],
-            fluid,
-        };
-        let state = BatchState {
-            position: [&mut px[lanes.clone()], &mut py[lanes.clone()], &mut pz[lanes.clone()]],
-            velocity: [&mut vx[lanes.clone()], &mut vy[lanes.clone()], &mut vz[lanes.clone()]],
-        };
-        let done = match method {
-            LaneMethod::Euler(step) => batch::exponential_euler_in(&problem, state, frozen.h, step, buffers)
-                .map(|each| each * (end - start) as u64),
-            LaneMethod::Rosenbrock(method) => {
-                let next = &mut next_step[lanes.clone()];
-                batch::exponential_rosenbrock_in(&problem, state, next, &method, frozen.h, buffers)
-            }
-        };
-        steps += done.map_err(|(i, e)| (parcel(start + i), e))?;
-        start = end;
-    }
+    let fluid = if let Some([ux, uy, uz, ax, ay, az]) = &fluids {
+        BatchFluid::PerParticle {
+            velocity: [&ux[..n], &uy[..n], &uz[..n]],
+            acceleration: [&ax[..n], &ay[..n], &az[..n]],
+        }
+    } else {
+        let (fluid, a_f) = frozen.field.in_cell(0);
+        BatchFluid::Uniform { velocity: fluid.velocity.into(), acceleration: a_f.into() }
+    };
+    let problem = BatchProblem {
+        law: frozen.forces.drag,
+        stokes_coefficient: &stokes[..n],
+        reynolds_per_speed: &reynolds[..n],
+        inverse_mass: &inverse_mass[..n],
+        forcing: [&fx[..n], &fy[..n], &fz[..n]],
+        fluid,
+    };
+    let state = BatchState {
+        position: [&mut px[..n], &mut py[..n], &mut pz[..n]],
+        velocity: [&mut vx[..n], &mut vy[..n], &mut vz[..n]],
+    };
+    let steps = match method {
+        LaneMethod::Euler(step) => {
+            batch::exponential_euler_in(&problem, state, frozen.h, step, buffers).map(|each| each * n as u64)
+        }
+        LaneMethod::Rosenbrock(method) => {
+            batch::exponential_rosenbrock_in(&problem, state, &mut next_step[..n], &method, frozen.h, buffers)
+        }
+    }?;
     for i in 0..n {
-        let j = parcel(i);
-        new[j] = Motion {
+        new[i] = Motion {
             position: [position[0][i], position[1][i], position[2][i]],
             velocity: [velocity[0][i], velocity[1][i], velocity[2][i]],
             next_step: next_step[i],
-            ..old[j]
+            ..old[i]
         };
     }
     Ok(steps)

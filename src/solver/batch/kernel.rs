@@ -5,7 +5,7 @@ use super::super::NEGLIGIBLE_SLIP;
 use super::super::lanes::{self, Lanes};
 use super::super::phi::{PHI5_SERIES, SERIES_LIMIT};
 use super::isa::Kernel;
-use super::{BatchProblem, BatchState, Steps};
+use super::{BatchFluid, BatchProblem, BatchState, Steps};
 use crate::physics::drag::{CAP_REYNOLDS, CAPPED_CD, SN_COEFFICIENT, SN_EXPONENT};
 
 /// What every group of the vector pass shares.
@@ -109,8 +109,21 @@ fn group<L: Law, const W: usize>(
     }
     let (mut position, mut velocity) = (start_position, start_velocity);
     let mut suspect = [false; W];
-    for (s, h) in Steps::new(pass.interval, pass.step) {
-        step_lanes::<L, W>(&group, &FluidStep::new(p, s, h), h, &mut position, &mut velocity, &mut suspect);
+    let steps = Steps::new(pass.interval, pass.step);
+    match p.fluid {
+        BatchFluid::Uniform { velocity: u, acceleration: a } => {
+            for (s, h) in steps {
+                step_lanes::<L, W>(&group, &FluidStep::new(u, a, s, h), h, &mut position, &mut velocity, &mut suspect);
+            }
+        }
+        BatchFluid::PerParticle { velocity: u, acceleration: a } => {
+            let u: [Tile<W>; 3] = [load(u[0], base, len), load(u[1], base, len), load(u[2], base, len)];
+            let a: [Tile<W>; 3] = [load(a[0], base, len), load(a[1], base, len), load(a[2], base, len)];
+            for (s, h) in steps {
+                let fluid = LaneFluidStep::new(&u, &a, s, h);
+                step_lanes::<L, W>(&group, &fluid, h, &mut position, &mut velocity, &mut suspect);
+            }
+        }
     }
     // A non-finite value stays non-finite in the position (x + h·w with h > 0), so checking the
     // end state catches every step's.
@@ -170,31 +183,98 @@ struct Group<const W: usize> {
     forcing: [Tile<W>; 3],
 }
 
-/// The fluid's part of one internal step from local time `s`, computed as [`Problem`] computes
-/// it (the same for every particle).
+/// The fluid's part of one internal step from local time `s`, for each lane, computed as
+/// [`Problem`] computes it: one kind for a fluid all lanes share, one for a fluid per lane.
+trait FluidLanes {
+    /// Component `k` of u(s) in lane `l`.
+    fn velocity(&self, k: usize, l: usize) -> f64;
+    /// Component `k` of u(s + h) in lane `l`.
+    fn velocity_after(&self, k: usize, l: usize) -> f64;
+    /// Component `k` of [`Problem::fluid_displacement`]`(s, h)` in lane `l`.
+    fn displacement(&self, k: usize, l: usize) -> f64;
+}
+
+/// [`FluidLanes`] of a fluid every lane shares ([`BatchFluid::Uniform`]): scalars, which the
+/// vector loops broadcast.
 struct FluidStep {
-    /// h².
-    h2: f64,
-    /// u(s).
     velocity: [f64; 3],
-    /// u(s + h).
     velocity_after: [f64; 3],
-    /// [`Problem::fluid_displacement`]`(s, h)`.
     displacement: [f64; 3],
 }
 
 impl FluidStep {
     #[inline(always)]
-    fn new(p: &BatchProblem, s: f64, h: f64) -> Self {
-        let (u, a) = p.fluid.uniform();
+    fn new(u: [f64; 3], a: [f64; 3], s: f64, h: f64) -> Self {
         let after = s + h;
         let travel = h * (s + 0.5 * h);
         FluidStep {
-            h2: h * h,
             velocity: [u[0] + a[0] * s, u[1] + a[1] * s, u[2] + a[2] * s],
             velocity_after: [u[0] + a[0] * after, u[1] + a[1] * after, u[2] + a[2] * after],
             displacement: [u[0] * h + a[0] * travel, u[1] * h + a[1] * travel, u[2] * h + a[2] * travel],
         }
+    }
+}
+
+impl FluidLanes for FluidStep {
+    #[inline(always)]
+    fn velocity(&self, k: usize, _: usize) -> f64 {
+        self.velocity[k]
+    }
+
+    #[inline(always)]
+    fn velocity_after(&self, k: usize, _: usize) -> f64 {
+        self.velocity_after[k]
+    }
+
+    #[inline(always)]
+    fn displacement(&self, k: usize, _: usize) -> f64 {
+        self.displacement[k]
+    }
+}
+
+/// [`FluidLanes`] of a fluid per lane ([`BatchFluid::PerParticle`]): [`FluidStep`]'s operations,
+/// lane by lane.
+struct LaneFluidStep<const W: usize> {
+    velocity: [Tile<W>; 3],
+    velocity_after: [Tile<W>; 3],
+    displacement: [Tile<W>; 3],
+}
+
+impl<const W: usize> LaneFluidStep<W> {
+    #[inline(always)]
+    fn new(u: &[Tile<W>; 3], a: &[Tile<W>; 3], s: f64, h: f64) -> Self {
+        let after = s + h;
+        let travel = h * (s + 0.5 * h);
+        // Plain loops, not closures: a call LLVM keeps out of line runs without the variant's
+        // target features.
+        let mut step =
+            LaneFluidStep { velocity: [[0.0; W]; 3], velocity_after: [[0.0; W]; 3], displacement: [[0.0; W]; 3] };
+        for k in 0..3 {
+            for l in 0..W {
+                let (u, a) = (u[k][l], a[k][l]);
+                step.velocity[k][l] = u + a * s;
+                step.velocity_after[k][l] = u + a * after;
+                step.displacement[k][l] = u * h + a * travel;
+            }
+        }
+        step
+    }
+}
+
+impl<const W: usize> FluidLanes for LaneFluidStep<W> {
+    #[inline(always)]
+    fn velocity(&self, k: usize, l: usize) -> f64 {
+        self.velocity[k][l]
+    }
+
+    #[inline(always)]
+    fn velocity_after(&self, k: usize, l: usize) -> f64 {
+        self.velocity_after[k][l]
+    }
+
+    #[inline(always)]
+    fn displacement(&self, k: usize, l: usize) -> f64 {
+        self.displacement[k][l]
     }
 }
 
@@ -211,7 +291,7 @@ impl FluidStep {
 #[inline(always)]
 fn step_lanes<L: Law, const W: usize>(
     group: &Group<W>,
-    fluid: &FluidStep,
+    fluid: &impl FluidLanes,
     h: f64,
     position: &mut [Tile<W>; 3],
     velocity: &mut [Tile<W>; 3],
@@ -220,7 +300,7 @@ fn step_lanes<L: Law, const W: usize>(
     let mut slip = [[0.0; W]; 3];
     let mut reynolds = [0.0; W];
     for l in 0..W {
-        let w: [f64; 3] = std::array::from_fn(|k| velocity[k][l] - fluid.velocity[k]);
+        let w: [f64; 3] = std::array::from_fn(|k| velocity[k][l] - fluid.velocity(k, l));
         let largest = max(max(w[0].abs(), w[1].abs()), w[2].abs());
         let threshold = largest * NEGLIGIBLE_SLIP;
         // A dropped component's velocity becomes the fluid's, so its slip becomes u − u = +0.
@@ -244,13 +324,14 @@ fn step_lanes<L: Law, const W: usize>(
         small[l] = z[l].abs() < SERIES_LIMIT;
     }
     let (phi1, phi2) = phi_1_2(&z, &small);
+    let h2 = h * h;
     for l in 0..W {
-        let (h_phi1, h2_phi2) = (h * phi1[l], fluid.h2 * phi2[l]);
+        let (h_phi1, h2_phi2) = (h * phi1[l], h2 * phi2[l]);
         for k in 0..3 {
             let w0 = slip[k][l];
             let f0 = group.forcing[k][l] - beta[l] * w0;
-            position[k][l] = position[k][l] + h * w0 + h2_phi2 * f0 + fluid.displacement[k];
-            velocity[k][l] = w0 + h_phi1 * f0 + fluid.velocity_after[k];
+            position[k][l] = position[k][l] + h * w0 + h2_phi2 * f0 + fluid.displacement(k, l);
+            velocity[k][l] = w0 + h_phi1 * f0 + fluid.velocity_after(k, l);
         }
     }
 }

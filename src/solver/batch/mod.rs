@@ -1,5 +1,5 @@
-//! Exponential Euler for a cloud of particles: many particles of one fluid, vectorised across
-//! particles, with the instruction set chosen at run time.
+//! Exponential Euler for a cloud of particles, vectorised across particles, in one fluid or each
+//! particle in its own, with the instruction set chosen at run time.
 //!
 //! Per particle it computes what [`FixedStep`] computes for [`Scheme::ExponentialEuler`], step by
 //! step and operation by operation (the slip dropping of [`Problem::without_negligible_slip`],
@@ -66,8 +66,6 @@ pub enum BatchFluid<'a> {
     },
     /// Each particle's own, per component, in slices of the batch length: a fluid that varies in
     /// space (given per cell, or interpolated between cells), each particle in the fluid it sees.
-    /// Only [`exponential_rosenbrock_in`] takes it (exponential Euler's lanes step the particles
-    /// of one fluid together, each cell's in turn).
     PerParticle {
         /// The fluid's velocity at each particle \[m/s\].
         velocity: [&'a [f64]; 3],
@@ -83,19 +81,6 @@ impl BatchFluid<'_> {
         match self {
             BatchFluid::Uniform { velocity, acceleration } => (*velocity, *acceleration),
             BatchFluid::PerParticle { velocity, acceleration } => (velocity.map(|c| c[i]), acceleration.map(|c| c[i])),
-        }
-    }
-
-    /// The fluid of [`BatchFluid::Uniform`].
-    ///
-    /// # Panics
-    ///
-    /// If it is given per particle.
-    #[inline(always)]
-    fn uniform(&self) -> ([f64; 3], [f64; 3]) {
-        match self {
-            BatchFluid::Uniform { velocity, acceleration } => (*velocity, *acceleration),
-            BatchFluid::PerParticle { .. } => panic!("exponential Euler's lanes take one fluid for the whole batch"),
         }
     }
 }
@@ -121,8 +106,7 @@ pub struct BatchState<'a> {
 ///
 /// # Panics
 ///
-/// If the slices of `problem` and `state` do not all have the same length, or if the fluid is
-/// given per particle ([`BatchFluid::PerParticle`]).
+/// If the slices of `problem` and `state` do not all have the same length.
 pub fn exponential_euler(
     problem: &BatchProblem,
     state: BatchState,
@@ -185,7 +169,6 @@ fn exponential_euler_on(
     buffers: &mut Buffers,
 ) -> Result<u64, (usize, SolveError)> {
     let n = batch_length(problem, &state, &[]);
-    problem.fluid.uniform();
     let steps = match count_steps(interval, step) {
         Ok(0) => return Ok(0),
         Ok(steps) => steps,

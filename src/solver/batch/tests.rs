@@ -36,6 +36,9 @@ pub(super) struct Cloud {
     pub(super) forcing: [Vec<f64>; 3],
     pub(super) fluid_velocity: [f64; 3],
     pub(super) fluid_acceleration: [f64; 3],
+    /// Each particle's own fluid velocity and acceleration (x, y, z of each), in place of the
+    /// shared ones: [`BatchFluid::PerParticle`].
+    pub(super) own_fluid: Option<[Vec<f64>; 6]>,
     pub(super) position: [Vec<f64>; 3],
     pub(super) velocity: [Vec<f64>; 3],
 }
@@ -50,6 +53,7 @@ impl Cloud {
             forcing: Default::default(),
             fluid_velocity: fluid_velocity.into(),
             fluid_acceleration: fluid_acceleration.into(),
+            own_fluid: None,
             position: Default::default(),
             velocity: Default::default(),
         }
@@ -65,6 +69,22 @@ impl Cloud {
             self.position[k].push(state.position[k]);
             self.velocity[k].push(state.velocity[k]);
         }
+    }
+
+    /// The cloud with a fluid of its own for each particle: the shared velocity and acceleration
+    /// plus random ones up to `scale` m/s and `scale` m/s² per component (`scale` 0: the shared
+    /// ones, given per particle).
+    pub(super) fn with_own_fluids(mut self, rng: &mut Lcg, scale: f64) -> Self {
+        let mut own: [Vec<f64>; 6] = Default::default();
+        for _ in 0..self.len() {
+            let (du, da) = (rng.vector(scale), rng.vector(scale));
+            for k in 0..3 {
+                own[k].push(self.fluid_velocity[k] + du[k]);
+                own[3 + k].push(self.fluid_acceleration[k] + da[k]);
+            }
+        }
+        self.own_fluid = Some(own);
+        self
     }
 
     pub(super) fn len(&self) -> usize {
@@ -97,7 +117,12 @@ impl Cloud {
             reynolds_per_speed: &self.reynolds_per_speed,
             inverse_mass: &self.inverse_mass,
             forcing: [&self.forcing[0], &self.forcing[1], &self.forcing[2]],
-            fluid: BatchFluid::Uniform { velocity: self.fluid_velocity, acceleration: self.fluid_acceleration },
+            fluid: match &self.own_fluid {
+                None => BatchFluid::Uniform { velocity: self.fluid_velocity, acceleration: self.fluid_acceleration },
+                Some([ux, uy, uz, ax, ay, az]) => {
+                    BatchFluid::PerParticle { velocity: [ux, uy, uz], acceleration: [ax, ay, az] }
+                }
+            },
         }
     }
 
@@ -211,12 +236,12 @@ pub(super) fn largest_difference_by(
     let mut batch = cloud.clone();
     let mut scalar: Vec<State> = (0..cloud.len()).map(|i| cloud.state(i)).collect();
     let mut reach: Vec<Vec3> = scalar.iter().map(|s| s.position.abs()).collect();
-    let fluid = Vec3::from(cloud.fluid_velocity);
     let mut worst = Difference::default();
     for k in 0..intervals {
         batch_advance(&mut batch);
         for (i, state) in scalar.iter_mut().enumerate() {
             let end = scalar_advance(i, state);
+            let fluid = cloud.problem(i).fluid_velocity;
             let slip = (state.velocity - fluid).amax().max(fluid.amax());
             *state = end;
             reach[i] = reach[i].sup(&end.position.abs());
@@ -273,29 +298,76 @@ fn every_particle_follows_the_scalar_method_to_1e_14() {
 }
 
 #[test]
+fn with_a_fluid_per_particle_every_particle_follows_the_scalar_method_in_its_own_fluid_to_1e_14() {
+    // Each particle's fluid differs from the others' by up to 5 m/s and 5 m/s² per component (a
+    // profile's cells, or the gas each parcel sees between their centres).
+    let mut rng = Lcg(0x5eed_cafe_f00d_0002);
+    let a_f = Vec3::new(0.5, -1.0, 0.25);
+    let mut worst = (0.0f64, String::new());
+    for law in DragLaw::ALL {
+        for (fluid, slip) in [(air(), 20.0), (water(), 2.0)] {
+            for step in [None, Some(1.3e-3)] {
+                let cloud = random_cloud(&mut rng, law, &fluid, a_f, 40, slip).with_own_fluids(&mut rng, 5.0);
+                let d = largest_difference(&cloud, 50, 1e-2, step);
+                if d.scaled > worst.0 {
+                    worst = (d.scaled, format!("{law:?}, ρ = {}, step {step:?}: {}", fluid.density, d.scaled_at));
+                }
+            }
+        }
+    }
+    println!("largest scaled difference {:.2e} ({})", worst.0, worst.1);
+    assert!(worst.0 <= 1e-14, "largest scaled difference {:e}: {}", worst.0, worst.1);
+}
+
+#[test]
+fn a_fluid_given_per_particle_gives_the_bits_of_the_same_fluid_shared_on_every_variant() {
+    let mut rng = Lcg(43);
+    for law in DragLaw::ALL {
+        for step in [None, Some(1.3e-3)] {
+            // Two full groups of 32 and a tail of 5 in a group of 8.
+            let shared = random_cloud(&mut rng, law, &air(), Vec3::new(0.5, -1.0, 0.25), 69, 20.0);
+            let own = shared.clone().with_own_fluids(&mut rng, 0.0);
+            for isa in variants() {
+                let (mut a, mut b) = (shared.clone(), own.clone());
+                for _ in 0..5 {
+                    a.advance(isa, 1e-2, step).unwrap();
+                    b.advance(isa, 1e-2, step).unwrap();
+                }
+                assert_eq!(a.bits(), b.bits(), "{} ({law:?}, {step:?})", isa.name());
+            }
+        }
+    }
+}
+
+#[test]
 fn every_variant_gives_the_same_bits() {
     let available = variants();
     println!("variants on this machine: {:?}", available.iter().map(|v| v.name()).collect::<Vec<_>>());
     let mut rng = Lcg(42);
     for law in DragLaw::ALL {
         for step in [None, Some(1.3e-3)] {
-            // Two full groups of 32 and a tail of 5 in a group of 8.
-            let cloud = random_cloud(&mut rng, law, &air(), Vec3::new(0.5, -1.0, 0.25), 69, 20.0);
-            let mut reference = cloud.clone();
-            for _ in 0..5 {
-                reference.advance(Isa::Baseline, 1e-2, step).unwrap();
-            }
-            for &isa in &available[1..] {
-                let mut other = cloud.clone();
+            // Two full groups of 32 and a tail of 5 in a group of 8, in a shared fluid and each
+            // particle in its own.
+            let shared = random_cloud(&mut rng, law, &air(), Vec3::new(0.5, -1.0, 0.25), 69, 20.0);
+            let own = shared.clone().with_own_fluids(&mut rng, 5.0);
+            for cloud in [shared, own] {
+                let fluid = if cloud.own_fluid.is_some() { "own fluids" } else { "shared fluid" };
+                let mut reference = cloud.clone();
                 for _ in 0..5 {
-                    other.advance(isa, 1e-2, step).unwrap();
+                    reference.advance(Isa::Baseline, 1e-2, step).unwrap();
                 }
-                assert_eq!(
-                    other.bits(),
-                    reference.bits(),
-                    "{} differs from the baseline ({law:?}, {step:?})",
-                    isa.name()
-                );
+                for &isa in &available[1..] {
+                    let mut other = cloud.clone();
+                    for _ in 0..5 {
+                        other.advance(isa, 1e-2, step).unwrap();
+                    }
+                    assert_eq!(
+                        other.bits(),
+                        reference.bits(),
+                        "{} differs from the baseline ({law:?}, {step:?}, {fluid})",
+                        isa.name()
+                    );
+                }
             }
         }
     }
