@@ -644,10 +644,10 @@ fn cells_lanes_chunk(
 /// `template` over one chunk in a fluid interpolated between the cell centres (`"linear"`):
 /// each parcel under the fluid it sees at the step's start, the change of the fluid velocity along
 /// its path frozen over the step ([`FluidField::problem`]); in vector lanes, each lane with its
-/// own parcel's fluid, where `method` says so, else parcel by parcel. The fluid seen varies continuously, so no crossing
-/// is located. The momentum each leg takes goes to the cells the parcel saw at the step's start,
-/// by the weights it saw them with. Those that end outside the domain go through the walls, as in
-/// [`cells_chunk`].
+/// own parcel's fluid, where `method` says so, else parcel by parcel. The fluid seen varies
+/// continuously, so no crossing is located. The momentum each leg takes goes to the cells the
+/// parcel saw at the step's start, by the weights it saw them with. Those that end outside the
+/// domain go through the walls, as in [`cells_chunk`].
 fn linear_chunk(
     (old, new): (&[Motion], &mut [Motion]),
     chunk: &CellChunk,
