@@ -6,7 +6,11 @@
 //! ```text
 //! cargo bench --bench profile_cost              # 10⁴ parcels
 //! cargo bench --bench profile_cost -- --quick   # 10³ parcels, fewer pairs
+//! cargo bench --bench profile_cost -- exponential_rosenbrock cell 1 --pairs 300   # one row
 //! ```
+//!
+//! Other words keep only the rows whose method, interpolation or K each of them names (for a
+//! profiler, or an A/B run of one row); `--pairs N` sets the number of pairs.
 //!
 //! The cloud: sand (log-normal radius 10–100 µm) over a 0.1 m × 0.1 m × 2 m riser in a 0.3 m/s
 //! updraft with gravity and buoyancy, moving ± 0.3 m/s at the start, outlets at the top and the
@@ -70,8 +74,18 @@ fn real_outputs(i: &Instance) -> Vec<u32> {
 }
 
 fn main() {
-    let quick = std::env::args().any(|a| a == "--quick");
-    let (n, pairs) = if quick { (1_000, 10) } else { (10_000, 30) };
+    let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
+    let quick = args.iter().any(|a| a == "--quick");
+    let (n, mut pairs) = if quick { (1_000, 10) } else { (10_000, 30) };
+    let mut words = Vec::new();
+    let mut rest = args.iter().filter(|a| *a != "--quick");
+    while let Some(arg) = rest.next() {
+        if arg == "--pairs" {
+            pairs = rest.next().and_then(|p| p.parse().ok()).expect("--pairs takes a number");
+        } else {
+            words.push(arg.as_str());
+        }
+    }
     println!(
         "A riser of {n} parcels, its gas uniform against the same gas in K cells, alternating doSteps of {} ms on \
          {} threads (each followed by a read of every Real output): ns per parcel per doStep, median of {pairs} pairs.",
@@ -85,7 +99,12 @@ fn main() {
     println!("|---|---|---|---|---|---|");
     let methods = ["method = \"exponential_rosenbrock\"", "method = \"exponential_euler\"\nstep = 1e-3"];
     for (method, interpolation) in methods.iter().flat_map(|m| [(*m, "cell"), (*m, "linear")]) {
+        let name = method.lines().next().unwrap().trim_start_matches("method = ").trim_matches('"');
         for cells in [1, 4, 16, 64] {
+            let k = cells.to_string();
+            if !words.iter().all(|w| [name, interpolation, k.as_str()].contains(w)) {
+                continue;
+            }
             let mut clouds = [instance(&riser(n, method, 0, "")), instance(&riser(n, method, cells, interpolation))];
             let outputs = clouds.each_ref().map(real_outputs);
             let mut values = outputs.each_ref().map(|o| vec![0.0; o.len()]);
@@ -101,7 +120,6 @@ fn main() {
                 }
             }
             let ratio = median(seconds[0].iter().zip(&seconds[1]).map(|(a, b)| b / a).collect());
-            let name = method.lines().next().unwrap().trim_start_matches("method = ").trim_matches('"');
             println!(
                 "| {name} | {interpolation} | {cells} | {:.1} | {:.1} | {ratio:.3} |",
                 median(seconds[0].clone()) / n as f64 * 1e9,

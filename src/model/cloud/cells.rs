@@ -70,12 +70,31 @@ impl<'a> FluidField<'a> {
     /// The cells a parcel at `position` sees and their weights ([`Profile::shares`]): cell 0
     /// alone in a uniform fluid. A second share of weight 0 stands for none.
     pub fn shares(&self, position: &[f64; 3]) -> impl Iterator<Item = (usize, f64)> + Clone {
-        let shares = match self {
+        kept(self.share_pair(position))
+    }
+
+    /// [`FluidField::shares`] before the share of weight 0 is dropped.
+    fn share_pair(&self, position: &[f64; 3]) -> [(usize, f64); 2] {
+        match self {
             FluidField::Uniform { .. } => [(0, 1.0), (0, 0.0)],
             FluidField::Cells { profile, .. } => profile.shares(position[profile.axis]),
+        }
+    }
+
+    /// What the outputs take of the fluid at `position`: [`FluidField::cell`],
+    /// [`FluidField::at`] and [`FluidField::shares`] there, with one cell lookup for all three
+    /// where a parcel sees its cell's fluid (each a few comparisons and a conversion, and the
+    /// outputs look at every parcel each doStep).
+    pub fn around(&self, position: &[f64; 3]) -> (usize, (Fluid, Vec3), impl Iterator<Item = (usize, f64)> + Clone) {
+        let (k, fluid, shares) = match *self {
+            FluidField::Cells { profile, fluids, a_f } if profile.interpolation == Interpolation::Cell => {
+                let k = profile.cell_of(position[profile.axis]);
+                // (What `at` and `shares` give there.)
+                (k, (fluids[k], a_f[k]), [(k, 1.0), (k, 0.0)])
+            }
+            _ => (self.cell(position), self.at(position), self.share_pair(position)),
         };
-        // (The weight-0 share is skipped, so that a parcel of one cell adds to it alone, as before.)
-        shares.into_iter().enumerate().filter(|&(i, (_, w))| i == 0 || w != 0.0).map(|(_, s)| s)
+        (k, fluid, kept(shares))
     }
 
     /// Whether a parcel sees the cells' values interpolated (`interpolation = "linear"`) rather
@@ -134,6 +153,12 @@ impl<'a> FluidField<'a> {
         let Linearised { drag, forcing } = forces.linearise_along(particle, &fluid, own, along);
         Problem { drag, forcing, fluid_velocity: fluid.velocity, fluid_acceleration: along }
     }
+}
+
+/// The shares of `shares` but a second one of weight 0, which stands for none: a parcel of one
+/// cell adds to that cell alone.
+fn kept(shares: [(usize, f64); 2]) -> impl Iterator<Item = (usize, f64)> + Clone {
+    shares.into_iter().enumerate().filter(|&(i, (_, w))| i == 0 || w != 0.0).map(|(_, s)| s)
 }
 
 /// A parcel's step through the cells: its last leg (from `start` at `begin` under `problem`)

@@ -613,8 +613,7 @@ fn cells_lanes_chunk(
         LaneMethod::Rosenbrock(_) => lanes.accepted()[j],
     };
     for (j, before) in old.iter().enumerate() {
-        let m = new[j];
-        let k = profile.cell_of(before.position[profile.axis]);
+        let (m, k) = (new[j], cells[j]);
         let (p, real) = (&chunk.particles[j], chunk.real_mass(j));
         let mut ledger = |k: usize, leg: Leg| add(&mut taken[k], frozen.taken(p, real, k, leg));
         let crossed = profile.cell_of(m.position[profile.axis]) != k;

@@ -50,7 +50,15 @@ impl Coupling {
         let w = v - fluid.velocity;
         let e = problem.drag.evaluate(&w);
         let drag = -e.coefficient * w;
-        let acceleration = problem.acceleration(&v, 0.0);
+        // dv/dt as `problem.acceleration(&v, 0.0)` gives it, with the drag evaluated once (one
+        // `powf` a parcel, not two) where its slip v − u(0) is `w` to the bit: it differs only
+        // in the sign of a zero (u + a·0 turns a fluid velocity of −0 into +0).
+        let at_start = v - problem.fluid_velocity_at(0.0);
+        let acceleration = if at_start.iter().zip(w.iter()).all(|(a, b)| a.to_bits() == b.to_bits()) {
+            problem.forcing - e.rate(problem.drag.inverse_mass) * w + problem.fluid_acceleration
+        } else {
+            problem.acceleration(&v, 0.0)
+        };
         Coupling {
             drag,
             reynolds: e.reynolds,
@@ -99,8 +107,7 @@ impl Cloud {
             for ((m, p), &w) in motion.iter().zip(particles).zip(weights) {
                 let particle = Particle { radius: p[0], density: p[1] };
                 let v = Vec3::from(m.velocity);
-                let k = field.cell(&m.position);
-                let (fluid, a_f) = field.at(&m.position);
+                let (k, (fluid, a_f), shares) = field.around(&m.position);
                 let c = Coupling::of(&particle, v, &fluid, forces, a_f);
                 let mass = w * particle.mass();
                 s.mass += mass;
@@ -115,7 +122,7 @@ impl Cloud {
                     // by the weights it sees them with.
                     by_cell.count[k] += 1.0;
                     by_cell.holdup[k] += n * mass;
-                    for (j, share) in field.shares(&m.position) {
+                    for (j, share) in shares {
                         by_cell.force_coefficient[j] += share * (n * w * c.coefficient);
                         for (f, coupled) in by_cell.force_on_fluid[j].iter_mut().zip(c.coupled.iter()) {
                             *f -= share * (n * w * coupled);
@@ -193,6 +200,44 @@ impl CellSums {
             self.force_coefficient[k] += other.force_coefficient[k];
             for c in 0..3 {
                 self.force_on_fluid[k][c] += other.force_on_fluid[k][c];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::DragLaw;
+    use crate::physics::effects::{AddedMass, Buoyancy, Gravity, PressureGradient};
+
+    #[test]
+    fn a_parcels_acceleration_is_its_problems_to_the_bit_with_the_drag_evaluated_once() {
+        // Every law, with and without the effects that take the fluid's acceleration, in a fluid
+        // that accelerates; fluid velocities with a component of −0 (where u + a·0 is +0) and
+        // of +0, parcels at rest and moving.
+        let sphere = Particle { radius: 40e-6, density: 2650.0 };
+        let gravity = Some(Gravity(Vec3::new(0.0, 0.0, -9.80665)));
+        for law in DragLaw::ALL {
+            let plain = Forces { drag: law, gravity, buoyancy: Some(Buoyancy), ..Forces::DRAG_ONLY };
+            let with_fluid =
+                Forces { pressure_gradient: Some(PressureGradient), added_mass: Some(AddedMass(0.5)), ..plain };
+            for forces in [plain, with_fluid] {
+                for u in [Vec3::new(-0.0, 0.3, 0.0), Vec3::new(0.2, -0.0, -1.5)] {
+                    let fluid = Fluid { velocity: u, density: 1.2, viscosity: 1.8e-5 };
+                    for a_f in [Vec3::zeros(), Vec3::new(0.5, -2.0, 3.0)] {
+                        for v in [Vec3::new(-0.0, 0.0, 0.0), Vec3::new(0.0, -0.0, 0.1), Vec3::new(1.0, 0.3, -2.0)] {
+                            let got = Coupling::of(&sphere, v, &fluid, &forces, a_f).acceleration;
+                            let want = Problem::new(&sphere, &fluid, &forces, a_f).acceleration(&v, 0.0);
+                            let bits = |x: Vec3| x.map(f64::to_bits);
+                            assert_eq!(
+                                bits(got),
+                                bits(want),
+                                "{law:?}, {forces:?}, u = {u:?}, a_f = {a_f:?}, v = {v:?}"
+                            );
+                        }
+                    }
+                }
             }
         }
     }
